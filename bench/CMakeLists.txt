@@ -1,0 +1,7 @@
+# Google Benchmark micro-benchmarks; ./swiftlet bench builds them in Release and runs them.
+function(swiftlet_benchmark name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} benchmark::benchmark benchmark::benchmark_main swiftlet_warnings
+    swiftlet_root_include)
+endfunction()

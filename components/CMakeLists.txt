@@ -1,0 +1,2 @@
+add_subdirectory(attitude)
+add_subdirectory(guidance)
