@@ -18,6 +18,7 @@
 //   v.vector(key, Vec& value, double min, double max, doc)  fixed-size vector, element-wise range
 //   v.flag(key, bool& value, doc)
 //   v.choice(key, std::string& value, {"a", "b"}, doc)
+//   v.text(key, std::string& value, doc)                 free text (file paths, names)
 //   v.group(prefix, Sub& sub)                            nested struct with its own visit()
 // The algorithm headers therefore need neither yaml-cpp nor this header.
 
@@ -79,12 +80,14 @@ inline std::vector<std::string> split_key(const std::string& key) {
 
 // Returns the node at a dotted key, or an undefined node when absent.
 inline YAML::Node find(const YAML::Node& root, const std::string& key) {
-  YAML::Node n = YAML::Clone(root);
+  // Node::operator= assigns content in yaml-cpp; reset() rebinds the handle.
+  YAML::Node n;
+  n.reset(root);
   for (const auto& part : split_key(key)) {
     if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    YAML::Node child = n[part];
+    const YAML::Node child = static_cast<const YAML::Node&>(n)[part];
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    n = child;
+    n.reset(child);
   }
   return n;
 }
@@ -206,6 +209,17 @@ class Applier : public Prefixed {
                      " (" + doc + ")");
   }
 
+  void text(const std::string& key, std::string& value, const char* doc) {
+    const std::string k = full(key);
+    known_.push_back(k);
+    YAML::Node n = find(root_, k);
+    if (!n.IsDefined()) return;
+    if (!n.IsScalar()) {
+      throw ParamError(source_ + ": key '" + k + "': value " + describe(n) + " is not a string (" + doc + ")");
+    }
+    value = n.Scalar();
+  }
+
   template <class Sub>
   void group(const std::string& prefix, Sub& sub) {
     descend(*this, prefix, sub);
@@ -257,6 +271,7 @@ class RangeChecker : public Prefixed {
   }
   void flag(const std::string&, bool&, const char*) {}
   void choice(const std::string&, std::string&, std::initializer_list<const char*>, const char*) {}
+  void text(const std::string&, std::string&, const char*) {}
   template <class Sub>
   void group(const std::string& prefix, Sub& sub) {
     descend(*this, prefix, sub);
@@ -281,6 +296,7 @@ class Dumper : public Prefixed {
   void choice(const std::string& key, std::string& value, std::initializer_list<const char*>, const char*) {
     put(key, YAML::Node(value));
   }
+  void text(const std::string& key, std::string& value, const char*) { put(key, YAML::Node(value)); }
   template <class Sub>
   void group(const std::string& prefix, Sub& sub) {
     descend(*this, prefix, sub);
@@ -289,11 +305,12 @@ class Dumper : public Prefixed {
 
  private:
   void put(const std::string& key, const YAML::Node& value) {
-    YAML::Node n = root;
+    YAML::Node n;
+    n.reset(root);
     const auto parts = split_key(full(key));
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       if (!n[parts[i]]) n[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      n = n[parts[i]];
+      n.reset(n[parts[i]]);
     }
     n[parts.back()] = value;
   }
@@ -360,11 +377,12 @@ inline YAML::Node override_node(const std::string& key, const std::string& value
     throw ParamError(source + ": key '" + key + "': value '" + value + "' is not valid YAML: " + e.what());
   }
   YAML::Node root(YAML::NodeType::Map);
-  YAML::Node n = root;
+  YAML::Node n;
+  n.reset(root);
   const auto parts = detail::split_key(key);
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     n[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    n = n[parts[i]];
+    n.reset(n[parts[i]]);
   }
   n[parts.back()] = parsed;
   return root;

@@ -1,1 +1,3 @@
-# (filled in by the owner of tests/common)
+swiftlet_gtest(test_common
+  SOURCES test_params.cpp test_loop_stats.cpp test_dds_node.cpp
+  LIBS swiftlet_common)

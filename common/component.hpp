@@ -1,0 +1,114 @@
+#pragma once
+// The main() of every swiftlet process: the common command line, parameters (exit code 2 on a
+// bad one), logging, signals, the DDS node, the executor and Health. A component supplies its
+// params struct and a factory that wires topics to its algorithm.
+//
+//   int main(int argc, char** argv) {
+//     return swiftlet::run_component<AttitudeNodeParams>(argc, argv, "attitude", "INDI attitude loop",
+//         [](swiftlet::ComponentContext& ctx, const AttitudeNodeParams& p) {
+//           return std::make_unique<AttitudeNode>(ctx, p);
+//         });
+//   }
+
+#include "common/dds_node.hpp"
+#include "common/executor.hpp"
+#include "common/health.hpp"
+#include "common/logging.hpp"
+#include "common/params.hpp"
+#include "common/signals.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace swiftlet {
+
+struct ComponentContext {
+  Node& node;
+  Executor& executor;
+  HealthReporter& health;
+  std::shared_ptr<spdlog::logger> log;
+};
+
+/// Options every process accepts.
+struct CommonOptions {
+  std::string name;                    // instance name: participant, log file, health topic
+  std::string params_file;             // --params FILE
+  std::vector<std::string> overrides;  // --set key=value, applied after the file, in order
+  int domain = -1;                     // --domain; -1: SWIFTLET_DOMAIN or 0
+  std::string qos_file;                // --qos; empty: default_qos_file()
+  std::string log_level = "info";
+  std::string log_dir;                 // empty: default_log_dir()
+  double health_rate_hz = 2.0;         // Hz
+  bool print_params = false;           // print the effective parameters as YAML and exit
+};
+
+void add_common_options(CLI::App& app, CommonOptions& o);
+
+/// Runs a component process until SIGINT/SIGTERM or until it stops its executor. Exit codes:
+/// 0 clean stop, 1 runtime failure (DDS), 2 bad command line or parameters.
+template <class Params, class Make>
+int run_component(int argc, char** argv, const char* default_name, const char* description, Make make) {
+  CommonOptions opts;
+  opts.name = default_name;
+  CLI::App app{description, default_name};
+  add_common_options(app, opts);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : params::kParamErrorExitCode;
+  }
+
+  Params p;
+  try {
+    params::load(p, opts.params_file, opts.overrides);
+  } catch (const params::ParamError& e) {
+    std::cerr << default_name << ": parameter error: " << e.what() << "\n";
+    return params::kParamErrorExitCode;
+  }
+  if (opts.print_params) {
+    std::cout << params::dump(p) << "\n";
+    return 0;
+  }
+
+  std::shared_ptr<spdlog::logger> log;
+  try {
+    log = make_logger(opts.name, opts.log_level, opts.log_dir.empty() ? default_log_dir() : opts.log_dir);
+  } catch (const std::exception& e) {
+    std::cerr << default_name << ": " << e.what() << "\n";
+    return params::kParamErrorExitCode;
+  }
+
+  RealTimeExecutor executor;
+  ShutdownSignals signals([&](int sig) {
+    log->info("signal {}: stopping", sig);
+    executor.stop();
+  });
+  try {
+    const int domain = opts.domain >= 0 ? opts.domain : domain_from_env(0);
+    Node node(NodeOptions{opts.name, domain, opts.qos_file});
+    HealthReporter health(node, executor, log, opts.health_rate_hz);
+    ComponentContext ctx{node, executor, health, log};
+    log->info("starting on domain {} with parameters {}", domain, opts.params_file.empty() ? "(defaults)" : opts.params_file);
+    {
+      auto component = make(ctx, p);
+      executor.spin();
+      log->info("stopping");
+    }
+  } catch (const params::ParamError& e) {
+    log->error("parameter error: {}", e.what());
+    return params::kParamErrorExitCode;
+  } catch (const std::exception& e) {
+    log->critical("{}", e.what());
+    return 1;
+  }
+  log->info("stopped");
+  log->flush();
+  return 0;
+}
+
+}  // namespace swiftlet

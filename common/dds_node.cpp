@@ -1,0 +1,123 @@
+#include "common/dds_node.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "common/paths.hpp"
+
+#include <cstdlib>
+#include <fstream>
+
+namespace swiftlet {
+
+namespace dds = eprosima::fastdds::dds;
+
+int domain_from_env(int fallback) {
+  const char* env = std::getenv("SWIFTLET_DOMAIN");
+  if (!env || !*env) return fallback;
+  char* end = nullptr;
+  const long d = std::strtol(env, &end, 10);
+  if (*end != '\0' || d < 0 || d > 232) {
+    throw DdsError(std::string("SWIFTLET_DOMAIN='") + env + "' is not a DDS domain id; allowed: an integer in [0, 232]");
+  }
+  return static_cast<int>(d);
+}
+
+std::string default_qos_file() {
+  const char* env = std::getenv("SWIFTLET_QOS_FILE");
+  if (env && *env) return env;
+  return deploy_dir() + "/dds/swiftlet_qos.xml";
+}
+
+namespace {
+
+// Profiles are process-wide in Fast DDS; load each file once.
+void load_profiles(const std::string& file) {
+  static std::mutex mutex;
+  static std::string loaded;
+  std::lock_guard lock(mutex);
+  if (loaded == file) return;
+  if (!std::ifstream(file).good()) throw DdsError(file + ": cannot open the QoS profiles file");
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(file + ": Fast DDS rejected the QoS profiles file (see its log above)");
+  }
+  loaded = file;
+}
+
+}  // namespace
+
+Node::Node(NodeOptions options) : options_(std::move(options)) {
+  if (options_.domain_id < 0 || options_.domain_id > 232) {
+    throw DdsError("domain id " + std::to_string(options_.domain_id) + " is out of range; allowed: [0, 232]");
+  }
+  if (options_.qos_file.empty()) options_.qos_file = default_qos_file();
+  load_profiles(options_.qos_file);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile("swiftlet_participant", pqos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": participant profile 'swiftlet_participant' is missing");
+  }
+  pqos.name(options_.name);
+  participant_ = factory->create_participant(options_.domain_id, pqos);
+  if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
+}
+
+Node::~Node() {
+  if (!participant_) return;
+  // Writers and readers are owned by Publisher/Subscriber objects, which components destroy
+  // before the node; whatever is left goes here.
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Node::find_or_create_topic(const std::string& topic, const std::string& type_name,
+                                       const std::function<dds::TopicDataType*()>& make) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(topic); it != topics_.end()) {
+    if (it->second->get_type_name() != type_name) {
+      throw DdsError("topic '" + topic + "' is already used with type " + it->second->get_type_name() +
+                     ", not " + type_name);
+    }
+    return it->second;
+  }
+  dds::TypeSupport type(make());
+  type->setName(type_name.c_str());
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK &&
+      participant_->find_type(type_name).empty()) {
+    throw DdsError("cannot register type " + type_name);
+  }
+  dds::Topic* t = participant_->create_topic(topic, type_name, dds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic '" + topic + "'");
+  topics_[topic] = t;
+  return t;
+}
+
+dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profile,
+                                     std::optional<std::int32_t> strength) {
+  dds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": no data_writer profile '" + profile + "' (topic '" +
+                   topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
+  }
+  if (strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*strength);
+  dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
+  if (!w) throw DdsError("cannot create a writer on '" + topic->get_name() + "' with profile '" + profile + "'");
+  return w;
+}
+
+dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profile,
+                                     dds::DataReaderListener* listener) {
+  dds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(options_.qos_file + ": no data_reader profile '" + profile + "' (topic '" +
+                   topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
+  }
+  dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
+  if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
+  return r;
+}
+
+}  // namespace swiftlet

@@ -1,0 +1,17 @@
+#pragma once
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <string>
+
+namespace swiftlet {
+
+/// A logger named after the component that writes to stderr and, when log_dir is not empty, to
+/// log_dir/<name>.log. level: trace, debug, info, warn, error, critical, off.
+std::shared_ptr<spdlog::logger> make_logger(const std::string& name, const std::string& level,
+                                            const std::string& log_dir);
+
+/// The log directory: SWIFTLET_LOG_DIR when set, else /tmp/swiftlet/logs.
+std::string default_log_dir();
+
+}  // namespace swiftlet

@@ -1,0 +1,58 @@
+#pragma once
+// The generated topic types, and the map from a type to its Fast DDS type support.
+
+#include "AttitudeSetpointPubSubTypes.h"
+#include "ClockPubSubTypes.h"
+#include "FlightplanPubSubTypes.h"
+#include "GroundTruthPubSubTypes.h"
+#include "GuidanceStatusPubSubTypes.h"
+#include "HealthPubSubTypes.h"
+#include "ImuSamplePubSubTypes.h"
+#include "MocapPosePubSubTypes.h"
+#include "MotorCommandPubSubTypes.h"
+#include "StateEstimatePubSubTypes.h"
+
+namespace swiftlet {
+
+namespace msg = ::swiftlet::msg;
+
+/// TypeSupportOf<T>::type is the generated PubSubType of topic type T.
+template <class T>
+struct TypeSupportOf;
+
+#define SWIFTLET_TYPE_SUPPORT(T)       \
+  template <>                          \
+  struct TypeSupportOf<msg::T> {       \
+    using type = msg::T##PubSubType;   \
+    static constexpr const char* name = "swiftlet::msg::" #T; \
+  };
+SWIFTLET_TYPE_SUPPORT(GroundTruth)
+SWIFTLET_TYPE_SUPPORT(ImuSample)
+SWIFTLET_TYPE_SUPPORT(MocapPose)
+SWIFTLET_TYPE_SUPPORT(StateEstimate)
+SWIFTLET_TYPE_SUPPORT(AttitudeSetpoint)
+SWIFTLET_TYPE_SUPPORT(GuidanceStatus)
+SWIFTLET_TYPE_SUPPORT(MotorCommand)
+SWIFTLET_TYPE_SUPPORT(Flightplan)
+SWIFTLET_TYPE_SUPPORT(Health)
+SWIFTLET_TYPE_SUPPORT(Clock)
+SWIFTLET_TYPE_SUPPORT(StepDone)
+#undef SWIFTLET_TYPE_SUPPORT
+
+/// The topic names of ARCHITECTURE.md, in one place.
+namespace topics {
+inline constexpr const char* kTruth = "sim/truth";
+inline constexpr const char* kImu = "sensors/imu";
+inline constexpr const char* kMocapPose = "mocap/pose";
+inline constexpr const char* kState = "estimator/state";
+inline constexpr const char* kAttitudeSetpoint = "guidance/attitude_setpoint";
+inline constexpr const char* kGuidanceStatus = "guidance/status";
+inline constexpr const char* kMotorCommand = "attitude/motor_command";
+inline constexpr const char* kFlightplan = "mission/flightplan";
+inline constexpr const char* kClock = "sim/clock";
+inline constexpr const char* kStepDone = "sim/step_done";
+/// Health of component NAME is published on "NAME/health".
+inline std::string health(const std::string& component) { return component + "/health"; }
+}  // namespace topics
+
+}  // namespace swiftlet

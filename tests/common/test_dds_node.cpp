@@ -1,0 +1,73 @@
+// In-process DDS round trips. Each test uses its own domain id (tests/README.md lists them) so
+// ctest can run them in parallel.
+#include "common/dds_node.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+namespace {
+
+using namespace swiftlet;
+using namespace std::chrono_literals;
+
+template <class Pred>
+bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(2ms);
+  }
+  return pred();
+}
+
+TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
+  Node a(NodeOptions{"a", 201, ""});
+  Node b(NodeOptions{"b", 201, ""});
+  auto pub = a.publisher<msg::ImuSample>(topics::kImu, "sensor");
+  auto sub = b.subscriber<msg::ImuSample>(topics::kImu, "sensor");
+  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1; }));
+  for (int i = 0; i < 5; ++i) {
+    msg::ImuSample s;
+    s.stamp_ns(1000u + static_cast<unsigned>(i));
+    s.w_WB_B({0.1 * i, 0.0, 0.0});
+    ASSERT_TRUE(pub->publish(s));
+    std::this_thread::sleep_for(2ms);  // best effort keep-last: give each sample its turn
+  }
+  ASSERT_TRUE(wait_for([&] { return sub->received() == 5; }));
+  std::vector<std::uint64_t> seqs;
+  sub->drain([&](const msg::ImuSample& s) { seqs.push_back(s.seq()); });
+  EXPECT_EQ(seqs, (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(sub->latest()->stamp_ns(), 1004u);
+  EXPECT_EQ(pub->published(), 5u);
+}
+
+TEST(DdsNode, QueueOverflowIsCounted) {
+  Node a(NodeOptions{"a", 202, ""});
+  auto pub = a.publisher<msg::Health>("x/health", "health");
+  auto sub = a.subscriber<msg::Health>("x/health", "health", 2);
+  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1; }));
+  for (int i = 0; i < 6; ++i) {
+    msg::Health h;
+    pub->publish(h);
+    std::this_thread::sleep_for(2ms);
+  }
+  ASSERT_TRUE(wait_for([&] { return sub->received() == 6; }));
+  EXPECT_EQ(sub->drain([](const msg::Health&) {}), 2u);
+  EXPECT_EQ(a.drops().count("x/health", "queue-overflow"), 4u);
+}
+
+TEST(DdsNode, BadProfileAndDomainAreClearErrors) {
+  Node a(NodeOptions{"a", 203, ""});
+  try {
+    a.publisher<msg::ImuSample>(topics::kImu, "sensr");
+    FAIL();
+  } catch (const DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("no data_writer profile 'sensr'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Node(NodeOptions{"b", 400, ""}), DdsError);
+  EXPECT_THROW(a.subscriber<msg::Health>(topics::kImu, "sensor"), DdsError);  // topic type clash
+}
+
+}  // namespace
