@@ -1,0 +1,160 @@
+// The attitude process: copies the newest IMU sample, attitude and setpoint in, computes dt from
+// IMU stamps, runs INDI and publishes attitude/motor_command. Stale setpoints: level at hover.
+
+#include "common/component.hpp"
+#include "common/eigen_msg.hpp"
+#include "common/paths.hpp"
+#include "common/time.hpp"
+#include "components/attitude/attitude_node_params.hpp"
+#include "components/attitude/indi_controller.hpp"
+#include "sim/vehicle_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swiftlet::attitude {
+namespace {
+
+class AttitudeNode {
+ public:
+  AttitudeNode(ComponentContext& ctx, const AttitudeNodeParams& p) : ctx_(ctx), p_(p), indi_(p.indi) {
+    params::load_file(vehicle_, resolve_deploy_path(p.vehicle_file));
+    indi_.reset();
+    imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
+    setpoint_sub_ = ctx.node.subscriber<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+    if (p.attitude_source == "truth") {
+      truth_sub_ = ctx.node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+    } else {
+      state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "sensor");
+    }
+    cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
+    ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.rate_hz, p.attitude_source,
+                  p.setpoint_timeout_s);
+  }
+
+ private:
+
+  // The newest attitude and the mocap stamp it depends on, if it is usable.
+  bool read_attitude(Eigen::Quaterniond& q_WB, std::uint64_t& origin_ns, std::int64_t& stamp_ns) {
+    std::array<double, 4> q{};
+    if (truth_sub_) {
+      const auto s = truth_sub_->latest();
+      if (!s) return false;
+      q = s->q_WB();
+      stamp_ns = static_cast<std::int64_t>(s->stamp_ns());
+      origin_ns = 0;
+    } else {
+      const auto s = state_sub_->latest();
+      if (!s) return false;
+      q = s->q_WB();
+      stamp_ns = static_cast<std::int64_t>(s->stamp_ns());
+      origin_ns = s->origin_ns();
+    }
+    if (!is_unit_quaternion(q)) {
+      if (stamp_ns != last_bad_attitude_ns_) {
+        ctx_.node.drops().add(truth_sub_ ? topics::kTruth : topics::kState, "bad-quaternion");
+        last_bad_attitude_ns_ = stamp_ns;
+      }
+      return false;
+    }
+    q_WB = to_quat(q).normalized();
+    return true;
+  }
+
+  void take_setpoints(std::int64_t now_ns) {
+    const double max_thrust = vehicle_.max_collective_thrust_N();
+    setpoint_sub_->drain([&](const msg::AttitudeSetpoint& s) {
+      if (!all_finite(s.q_WB()) || !std::isfinite(s.thrust_n())) {
+        ctx_.node.drops().add(topics::kAttitudeSetpoint, "nan");
+        return;
+      }
+      if (!is_unit_quaternion(s.q_WB()) || s.thrust_n() < 0.0 || s.thrust_n() > max_thrust) {
+        ctx_.node.drops().add(topics::kAttitudeSetpoint, "out-of-range");
+        return;
+      }
+      setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
+      setpoint_.thrust_N = s.thrust_n();
+      setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
+      setpoint_origin_ns_ = s.origin_ns();
+      last_setpoint_ns_ = now_ns;
+    });
+  }
+
+  void tick(std::int64_t now_ns) {
+    take_setpoints(now_ns);
+    const auto imu = imu_sub_->latest();
+    Eigen::Quaterniond q_WB;
+    std::uint64_t state_origin_ns = 0;
+    std::int64_t attitude_stamp_ns = 0;
+    const bool have_attitude = read_attitude(q_WB, state_origin_ns, attitude_stamp_ns);
+    if (!imu || !have_attitude) {
+      ctx_.health.set(msg::HEALTH_STARTING, !imu ? "waiting for sensors/imu" : "waiting for a usable attitude");
+      return;
+    }
+    const auto imu_stamp = static_cast<std::int64_t>(imu->stamp_ns());
+    if (imu_stamp == last_imu_ns_) return;  // nothing new to act on
+    if (!all_finite(imu->w_WB_B())) {
+      ctx_.node.drops().add(topics::kImu, "nan");
+      last_imu_ns_ = imu_stamp;
+      return;
+    }
+    const double input_age_s = ns_to_s(now_ns - std::min(imu_stamp, attitude_stamp_ns));
+    if (input_age_s > p_.input_timeout_s) {
+      ctx_.health.set(msg::HEALTH_DEGRADED, "sensor inputs stale: holding the last command");
+      return;
+    }
+    const double dt_s = last_imu_ns_ < 0 ? 1.0 / p_.rate_hz : ns_to_s(imu_stamp - last_imu_ns_);
+    last_imu_ns_ = imu_stamp;
+
+    msg::MotorCommand cmd;
+    cmd.stamp_ns(static_cast<std::uint64_t>(now_ns));
+    if (last_setpoint_ns_ < 0) {
+      // Never commanded: rotors idle, INDI kept in step with the idle actuator state.
+      indi_.reset();
+      cmd.rotor_speed_radps(to_array(indi_.actuator_estimate_radps()));
+      cmd.failsafe(false);
+      ctx_.health.set(msg::HEALTH_STARTING, "idle: waiting for guidance/attitude_setpoint");
+    } else {
+      const bool stale = ns_to_s(now_ns - last_setpoint_ns_) > p_.setpoint_timeout_s;
+      const AttitudeSetpoint sp = stale ? level_hover_setpoint(q_WB, vehicle_.weight_N()) : setpoint_;
+      const IndiOutput out = indi_.update(sp, to_eigen(imu->w_WB_B()), q_WB, dt_s);
+      cmd.rotor_speed_radps(to_array(out.rotor_speed_cmd_radps));
+      cmd.origin_ns(std::max(stale ? 0 : setpoint_origin_ns_, state_origin_ns));
+      cmd.failsafe(stale);
+      if (stale) {
+        ctx_.health.set(msg::HEALTH_FAILSAFE, "setpoints stale: level at hover thrust");
+      } else {
+        ctx_.health.set(msg::HEALTH_OK, out.status == IndiStatus::Saturated ? "tracking (rotors saturated)" : "tracking");
+      }
+    }
+    cmd_pub_->publish(cmd);
+  }
+
+  ComponentContext& ctx_;
+  AttitudeNodeParams p_;
+  sim::VehicleParams vehicle_;
+  IndiController indi_;
+  AttitudeSetpoint setpoint_;
+  std::uint64_t setpoint_origin_ns_ = 0;
+  std::int64_t last_setpoint_ns_ = -1;
+  std::int64_t last_imu_ns_ = -1;
+  std::int64_t last_bad_attitude_ns_ = -1;
+  std::unique_ptr<Subscriber<msg::ImuSample>> imu_sub_;
+  std::unique_ptr<Subscriber<msg::AttitudeSetpoint>> setpoint_sub_;
+  std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
+  std::unique_ptr<Subscriber<msg::StateEstimate>> state_sub_;
+  std::unique_ptr<Publisher<msg::MotorCommand>> cmd_pub_;
+};
+
+}  // namespace
+}  // namespace swiftlet::attitude
+
+int main(int argc, char** argv) {
+  using namespace swiftlet;
+  return run_component<attitude::AttitudeNodeParams>(
+      argc, argv, "attitude", "swiftlet INDI attitude loop",
+      [](ComponentContext& ctx, const attitude::AttitudeNodeParams& p) {
+        return std::make_unique<attitude::AttitudeNode>(ctx, p);
+      });
+}

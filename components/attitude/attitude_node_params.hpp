@@ -1,0 +1,30 @@
+#pragma once
+#include "components/attitude/indi_params.hpp"
+
+#include <string>
+
+namespace swiftlet::attitude {
+
+/// Parameters of the attitude process: the INDI controller's plus how the node feeds it.
+struct AttitudeNodeParams {
+  double rate_hz = 512.0;                              // Hz, control loop rate
+  std::string attitude_source = "truth";               // where q_WB comes from: "truth" (sim/truth) or "estimator"
+  double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
+  double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
+  std::string vehicle_file = "vehicles/bebop.yaml";    // for the hover thrust and thrust limit
+  IndiParams indi;
+
+  template <class V>
+  void visit(V& v) {
+    v.number("rate_hz", rate_hz, 50.0, 4000.0, "Hz, control loop rate");
+    v.choice("attitude_source", attitude_source, {"truth", "estimator"},
+             "attitude input: sim/truth (before an estimator runs) or estimator/state");
+    v.number("setpoint_timeout_s", setpoint_timeout_s, 0.005, 5.0,
+             "s, a setpoint older than this is stale: fly level at hover thrust");
+    v.number("input_timeout_s", input_timeout_s, 0.005, 5.0, "s, IMU or attitude older than this: hold the last command");
+    v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass and thrust limit for the failsafe)");
+    v.group("indi", indi);
+  }
+};
+
+}  // namespace swiftlet::attitude

@@ -1,0 +1,202 @@
+// The real component executables as a user starts them: bad parameters, shutdown, health, and
+// bad input on their topics. Each test has its own DDS domain (tests/README.md).
+#include "common/dds_node.hpp"
+#include "common/eigen_msg.hpp"
+#include "common/process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using namespace swiftlet;
+using namespace std::chrono_literals;
+
+std::string bin(const std::string& name) { return std::string(SWIFTLET_BIN_DIR) + "/" + name; }
+
+std::string temp_file(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "swiftlet_test_processes";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::filesystem::remove(path);
+  return path.string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+template <class Pred>
+bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(5ms);
+  }
+  return pred();
+}
+
+struct Finished {
+  ExitStatus status;
+  std::string output;
+};
+
+Finished run_to_end(const std::vector<std::string>& argv) {
+  const std::string out = temp_file("run.out");
+  ChildProcess p(argv, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, out);
+  EXPECT_TRUE(wait_for([&] { return p.poll().has_value(); }, 20s)) << argv[0] << " did not exit";
+  const ExitStatus s = p.terminate();
+  return {s, read_file(out)};
+}
+
+struct BadParam {
+  const char* program;
+  std::string assignment;
+  std::vector<std::string> expected;  // parts of the message
+};
+
+class BadParameters : public ::testing::TestWithParam<BadParam> {};
+
+TEST_P(BadParameters, ExitCode2WithMessageNamingKeyValueAndAllowed) {
+  const BadParam& c = GetParam();
+  const Finished r = run_to_end({bin(c.program), "--domain", "220", "--set", c.assignment});
+  EXPECT_TRUE(r.status.exited) << r.status.describe();
+  EXPECT_EQ(r.status.code, 2) << r.output;
+  for (const auto& part : c.expected) EXPECT_NE(r.output.find(part), std::string::npos) << part << " not in: " << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Components, BadParameters,
+    ::testing::Values(
+        BadParam{"swiftlet_plant", "rate_hz=9000", {"--set", "key 'rate_hz'", "value 9000", "allowed: [50, 8000]"}},
+        BadParam{"swiftlet_plant", "rate_hz=fast", {"key 'rate_hz'", "'fast' is not a number", "allowed: [50, 8000]"}},
+        BadParam{"swiftlet_plant", "rate=5", {"unknown key 'rate'", "known keys: vehicle_file, rate_hz"}},
+        BadParam{"swiftlet_plant", "imu.seed=-1", {"key 'imu.seed'", "allowed"}},
+        BadParam{"swiftlet_plant", "vehicle_file=/nonexistent.yaml", {"/nonexistent.yaml: cannot open"}},
+        BadParam{"swiftlet_attitude", "attitude_source=gps", {"key 'attitude_source'", "'gps'", "allowed: truth, estimator"}},
+        BadParam{"swiftlet_attitude", "indi.filter_cutoff_hz=0", {"key 'indi.filter_cutoff_hz'", "value 0", "[1, 200]"}},
+        BadParam{"swiftlet_attitude", "indi.g1_roll=[1, 2]", {"key 'indi.g1_roll'", "not a list of 4 numbers"}}));
+
+TEST(Processes, BadParameterFileNamesTheFile) {
+  const std::string file = temp_file("bad_vehicle.yaml");
+  std::ofstream(file) << "mass_kg: 0.452\nmas_kg: 1\n";
+  const Finished r = run_to_end({bin("swiftlet_plant"), "--domain", "220", "--set", "vehicle_file=" + file});
+  EXPECT_EQ(r.status.code, 2) << r.output;
+  EXPECT_NE(r.output.find(file + ": unknown key 'mas_kg'"), std::string::npos) << r.output;
+}
+
+TEST(Processes, UnknownFlagIsAUsageError) {
+  const Finished r = run_to_end({bin("swiftlet_attitude"), "--no-such-flag"});
+  EXPECT_EQ(r.status.code, 2) << r.output;
+}
+
+TEST(Processes, PlantPublishesHealthAndStopsCleanlyOnSigterm) {
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "221", "--health-rate", "10"},
+                     {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("plant.out"));
+  Node node(NodeOptions{"test", 221, ""});
+  auto health = node.subscriber<msg::Health>("plant/health", "health");
+  auto truth = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+  ASSERT_TRUE(wait_for([&] { return health->received() >= 3 && truth->received() > 100; }, 20s));
+  const auto h = health->latest();
+  const msg::LoopRate* loop = nullptr;
+  for (const auto& l : h->loops()) {
+    if (l.name() == "plant") loop = &l;
+  }
+  ASSERT_NE(loop, nullptr);
+  EXPECT_EQ(loop->target_hz(), 512.0);
+  EXPECT_GT(loop->achieved_hz(), 100.0);  // generous: 512 Hz nominal on a loaded machine
+  EXPECT_EQ(h->state(), msg::HEALTH_STARTING);     // no motor commands yet
+  EXPECT_TRUE(truth->latest()->on_ground());
+  const auto t0 = std::chrono::steady_clock::now();
+  const ExitStatus s = plant.terminate(10s);
+  const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(s.exited && s.code == 0) << s.describe();
+  EXPECT_LT(stop_s, 5.0);  // the target is 1 s; the margin absorbs a loaded CI machine
+  std::cout << "plant stopped " << stop_s << " s after SIGTERM\n";
+}
+
+TEST(Processes, PlantDropsAndCountsBadMotorCommands) {
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "222", "--health-rate", "10"},
+                     {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("plant_bad.out"));
+  Node node(NodeOptions{"test", 222, ""});
+  auto health = node.subscriber<msg::Health>("plant/health", "health");
+  auto cmd = node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
+  ASSERT_TRUE(wait_for([&] { return cmd->matched_subscribers() > 0 && health->received() > 0; }, 20s));
+  auto count = [&](const std::string& reason) -> std::uint64_t {
+    const auto h = health->latest();
+    for (const auto& d : h->drops()) {
+      if (d.topic() == topics::kMotorCommand && d.reason() == reason) return d.count();
+    }
+    return 0;
+  };
+  for (int i = 0; i < 3; ++i) {
+    msg::MotorCommand c;
+    c.rotor_speed_radps({700.0, std::nan(""), 700.0, 700.0});
+    cmd->publish(c);
+    msg::MotorCommand big;
+    big.rotor_speed_radps({700.0, 1e6, 700.0, 700.0});
+    cmd->publish(big);
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_TRUE(wait_for([&] { return count("nan") >= 1 && count("out-of-range") >= 1; }, 10s));
+  const ExitStatus s = plant.terminate(10s);
+  EXPECT_TRUE(s.exited && s.code == 0) << s.describe();  // still alive and well
+}
+
+TEST(Processes, AttitudeDropsBadSetpointsAndFailsSafeWhenTheyStop) {
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "223"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
+                     temp_file("plant_fs.out"));
+  ChildProcess attitude({bin("swiftlet_attitude"), "--domain", "223", "--health-rate", "10"},
+                        {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("attitude_fs.out"));
+  Node node(NodeOptions{"test", 223, ""});
+  auto health = node.subscriber<msg::Health>("attitude/health", "health");
+  auto motors = node.subscriber<msg::MotorCommand>(topics::kMotorCommand, "command");
+  auto sp_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+  ASSERT_TRUE(wait_for([&] { return sp_pub->matched_subscribers() > 0 && motors->received() > 0; }, 20s));
+  auto drops = [&](const std::string& reason) -> std::uint64_t {
+    const auto h = health->latest();
+    if (!h) return 0;
+    for (const auto& d : h->drops()) {
+      if (d.topic() == topics::kAttitudeSetpoint && d.reason() == reason) return d.count();
+    }
+    return 0;
+  };
+  msg::AttitudeSetpoint bad;
+  bad.q_WB({std::nan(""), 0, 0, 0});
+  bad.thrust_n(4.0);
+  msg::AttitudeSetpoint huge;
+  huge.q_WB({1, 0, 0, 0});
+  huge.thrust_n(1e4);
+  for (int i = 0; i < 3; ++i) {
+    sp_pub->publish(bad);
+    sp_pub->publish(huge);
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_TRUE(wait_for([&] { return drops("nan") >= 1 && drops("out-of-range") >= 1; }, 10s));
+  EXPECT_FALSE(motors->latest()->failsafe());  // no valid setpoint yet: idle, not failsafe
+
+  // Valid setpoints for a moment, then silence: the loop must fail safe (level, hover thrust).
+  for (int i = 0; i < 100; ++i) {
+    msg::AttitudeSetpoint ok;
+    ok.q_WB({1, 0, 0, 0});
+    ok.thrust_n(4.0);
+    ok.w_WB_B_ff(nan_array<3>());
+    sp_pub->publish(ok);
+    std::this_thread::sleep_for(2ms);
+  }
+  EXPECT_TRUE(wait_for([&] { return motors->latest()->failsafe(); }, 10s));
+  EXPECT_TRUE(wait_for([&] { return health->latest() && health->latest()->state() == msg::HEALTH_FAILSAFE; }, 10s));
+  EXPECT_TRUE(attitude.terminate(10s).code == 0);
+  EXPECT_TRUE(plant.terminate(10s).code == 0);
+}
+
+}  // namespace

@@ -1,0 +1,183 @@
+#include "tools/demo_command.hpp"
+
+#include "common/dds_node.hpp"
+#include "common/eigen_msg.hpp"
+#include "common/executor.hpp"
+#include "common/params.hpp"
+#include "common/paths.hpp"
+#include "common/process.hpp"
+#include "common/signals.hpp"
+#include "common/time.hpp"
+#include "sim/vehicle_params.hpp"
+#include "tools/attitude_steps.hpp"
+#include "tools/self_path.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <thread>
+
+namespace swiftlet::tools {
+
+namespace {
+
+struct DemoOptions {
+  std::string sequence = "sequences/attitude_steps.yaml";
+  std::string vehicle = "vehicles/bebop.yaml";
+  std::string out_dir;
+  int domain = -1;
+  bool check = false;
+  std::vector<std::string> plant_set;
+  std::vector<std::string> attitude_set;
+  double discovery_timeout_s = 15.0;
+};
+
+std::string timestamp() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return buf;
+}
+
+int run_demo(const DemoOptions& o) {
+  StepSequence seq;
+  sim::VehicleParams vehicle;
+  try {
+    seq = load_sequence(resolve_deploy_path(o.sequence));
+    params::load_file(vehicle, resolve_deploy_path(o.vehicle));
+  } catch (const params::ParamError& e) {
+    std::cerr << "demo: " << e.what() << "\n";
+    return params::kParamErrorExitCode;
+  }
+  const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
+  const std::string out = o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir;
+  const std::string logs = out + "/logs";
+  std::filesystem::create_directories(logs);
+
+  RealTimeExecutor executor;
+  ShutdownSignals signals([&](int) { executor.stop(); });
+
+  const std::vector<std::string> common = {"--domain", std::to_string(domain), "--log-dir", logs};
+  auto start = [&](const std::string& name, const std::vector<std::string>& sets) {
+    std::vector<std::string> argv = {sibling_executable("swiftlet_" + name)};
+    argv.insert(argv.end(), common.begin(), common.end());
+    for (const auto& s : sets) {
+      argv.push_back("--set");
+      argv.push_back(s);
+    }
+    return std::make_unique<ChildProcess>(argv, std::map<std::string, std::string>{}, logs + "/" + name + ".out");
+  };
+  std::vector<std::string> plant_set = o.plant_set;
+  plant_set.insert(plant_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
+  std::vector<std::unique_ptr<ChildProcess>> children;
+  children.push_back(start("plant", plant_set));
+  children.push_back(start("attitude", o.attitude_set));
+
+  Node node(NodeOptions{"demo", domain, ""});
+  auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+  auto truth_sub = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+
+  auto child_died = [&]() -> std::string {
+    for (auto& c : children) {
+      if (auto s = c->poll()) return c->program() + " ended early (" + s->describe() + "); see " + logs;
+    }
+    return {};
+  };
+  std::cout << "demo: plant and attitude on DDS domain " << domain << ", logs in " << logs << "\n";
+  const auto discovery_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.discovery_timeout_s);
+  while (!(truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0)) {
+    if (const auto e = child_died(); !e.empty()) {
+      std::cerr << "demo: " << e << "\n";
+      return 1;
+    }
+    if (std::chrono::steady_clock::now() > discovery_end || executor.stopped()) {
+      std::cerr << "demo: the plant and attitude processes were not discovered within " << o.discovery_timeout_s
+                << " s (domain " << domain << ")\n";
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+
+  StepTracker tracker(seq);
+  const std::int64_t t0 = executor.now_ns();
+  int last_step = -2;
+  std::string failure;
+  executor.add_periodic("setpoints", 512.0, [&](std::int64_t now) {
+    const double t = ns_to_s(now - t0);
+    if (t > seq.total_s()) {
+      executor.stop();
+      return;
+    }
+    truth_sub->drain([&](const msg::GroundTruth& s) {
+      tracker.add(ns_to_s(static_cast<std::int64_t>(s.stamp_ns()) - t0), to_quat(s.q_WB()));
+    });
+    const auto truth = truth_sub->latest();
+    const int step = seq.step_at(t);
+    if (step != last_step && step >= 0 && step < static_cast<int>(seq.steps.size())) {
+      std::cout << "demo: t = " << std::fixed << std::setprecision(1) << t << " s  "
+                << seq.steps[static_cast<std::size_t>(step)].name << "\n";
+    }
+    last_step = step;
+    const Eigen::Quaterniond q_d = seq.q_WB_desired(t);
+    msg::AttitudeSetpoint sp;
+    sp.stamp_ns(static_cast<std::uint64_t>(now));
+    sp.q_WB(to_array(q_d));
+    sp.thrust_n(altitude_hold_thrust_N(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_N(),
+                                       truth->p_WB()[2], truth->v_WB_W()[2], seq.z_ref(t), to_quat(truth->q_WB())));
+    sp.w_WB_B_ff(nan_array<3>());
+    sp.source("demo-steps");
+    setpoint_pub->publish(sp);
+    if (const auto e = child_died(); !e.empty()) {
+      failure = e;
+      executor.stop();
+    }
+  });
+  std::cout << "demo: flying " << seq.steps.size() << " steps (" << seq.total_s() << " s, take-off included)\n";
+  executor.spin();
+
+  bool clean = true;
+  for (auto& c : children) {
+    const ExitStatus s = c->terminate();
+    if (!(s.exited && s.code == 0)) {
+      std::cerr << "demo: " << c->program() << " did not stop cleanly: " << s.describe() << "\n";
+      clean = false;
+    }
+  }
+  if (!failure.empty()) {
+    std::cerr << "demo: " << failure << "\n";
+    return 1;
+  }
+  const auto results = tracker.results();
+  const std::string table = format_results(results);
+  std::ofstream(out + "/steps.md") << table;
+  std::cout << "\n" << table << "\ndemo: results in " << out << "/steps.md\n";
+  bool passed = true;
+  for (const auto& r : results) passed = passed && r.passed;
+  if (o.check && !passed) {
+    std::cerr << "demo: a step missed its limit\n";
+    return 1;
+  }
+  return clean ? 0 : 1;
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  auto* cmd = app.add_subcommand("demo", "fly the attitude-step demo: plant + INDI attitude loop over DDS");
+  cmd->add_option("--sequence", o->sequence, "attitude-step sequence (YAML)");
+  cmd->add_option("--vehicle", o->vehicle, "vehicle parameter file");
+  cmd->add_option("--out", o->out_dir, "run directory (default: runs/demo-<time>)");
+  cmd->add_option("--domain", o->domain, "DDS domain id (default: SWIFTLET_DOMAIN or 0)")->check(CLI::Range(0, 232));
+  cmd->add_flag("--check", o->check, "exit non-zero when a step misses its max_error_deg");
+  cmd->add_option("--plant-set", o->plant_set, "parameter override for the plant, key=value (repeatable)");
+  cmd->add_option("--attitude-set", o->attitude_set, "parameter override for the attitude loop (repeatable)");
+  cmd->add_option("--discovery-timeout", o->discovery_timeout_s, "s to wait for the processes");
+  cmd->callback([o] { throw CLI::RuntimeError(run_demo(*o)); });
+}
+
+}  // namespace swiftlet::tools

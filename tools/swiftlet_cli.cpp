@@ -1,0 +1,19 @@
+// The swiftlet command line: one executable, one subcommand per verb.
+#include "tools/demo_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+int main(int argc, char** argv) {
+  CLI::App app{"swiftlet: time-optimal flight for tiny quadcopters, as processes over Fast DDS", "swiftlet"};
+  app.require_subcommand(1);
+  swiftlet::tools::add_demo_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Subcommands report their exit code through CLI::RuntimeError; usage errors are code 2.
+    if (dynamic_cast<const CLI::RuntimeError*>(&e)) return e.get_exit_code();
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  return 0;
+}
