@@ -121,6 +121,12 @@ class Publisher {
   }
   std::uint64_t published() const { return published_.load(); }
   const std::string& topic() const { return topic_; }
+  /// Count of readers currently matched (discovery).
+  int matched_subscribers() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return status.current_count;
+  }
 
  private:
   eprosima::fastdds::dds::DataWriter* writer_;
