@@ -5,3 +5,5 @@ function(swiftlet_benchmark name)
   target_link_libraries(${name} PRIVATE ${A_LIBS} benchmark::benchmark benchmark::benchmark_main swiftlet_warnings
     swiftlet_root_include)
 endfunction()
+swiftlet_benchmark(bench_guidance SOURCES bench_guidance.cpp LIBS swiftlet_guidance)
+swiftlet_benchmark(bench_plant_indi SOURCES bench_plant_indi.cpp LIBS swiftlet_sim swiftlet_attitude)

@@ -1,5 +1,6 @@
 // The swiftlet command line: one executable, one subcommand per verb.
 #include "tools/demo_command.hpp"
+#include "tools/plan_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -7,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"swiftlet: time-optimal flight for tiny quadcopters, as processes over Fast DDS", "swiftlet"};
   app.require_subcommand(1);
   swiftlet::tools::add_demo_command(app);
+  swiftlet::tools::add_plan_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,1 +1,3 @@
-# (filled in by the owner of tests/attitude)
+swiftlet_gtest(test_attitude
+  SOURCES test_lowpass2.cpp test_attitude_error.cpp test_indi_params.cpp test_indi_closed_loop.cpp
+  LIBS swiftlet_attitude swiftlet_sim swiftlet_params)

@@ -59,6 +59,7 @@ Finished run_to_end(const std::vector<std::string>& argv) {
 }
 
 struct BadParam {
+  const char* name;
   const char* program;
   std::string assignment;
   std::vector<std::string> expected;  // parts of the message
@@ -77,14 +78,15 @@ TEST_P(BadParameters, ExitCode2WithMessageNamingKeyValueAndAllowed) {
 INSTANTIATE_TEST_SUITE_P(
     Components, BadParameters,
     ::testing::Values(
-        BadParam{"swiftlet_plant", "rate_hz=9000", {"--set", "key 'rate_hz'", "value 9000", "allowed: [50, 8000]"}},
-        BadParam{"swiftlet_plant", "rate_hz=fast", {"key 'rate_hz'", "'fast' is not a number", "allowed: [50, 8000]"}},
-        BadParam{"swiftlet_plant", "rate=5", {"unknown key 'rate'", "known keys: vehicle_file, rate_hz"}},
-        BadParam{"swiftlet_plant", "imu.seed=-1", {"key 'imu.seed'", "allowed"}},
-        BadParam{"swiftlet_plant", "vehicle_file=/nonexistent.yaml", {"/nonexistent.yaml: cannot open"}},
-        BadParam{"swiftlet_attitude", "attitude_source=gps", {"key 'attitude_source'", "'gps'", "allowed: truth, estimator"}},
-        BadParam{"swiftlet_attitude", "indi.filter_cutoff_hz=0", {"key 'indi.filter_cutoff_hz'", "value 0", "[1, 200]"}},
-        BadParam{"swiftlet_attitude", "indi.g1_roll=[1, 2]", {"key 'indi.g1_roll'", "not a list of 4 numbers"}}));
+        BadParam{"PlantRateOutOfRange", "swiftlet_plant", "rate_hz=9000", {"--set", "key 'rate_hz'", "value 9000", "allowed: [50, 8000]"}},
+        BadParam{"PlantRateNotANumber", "swiftlet_plant", "rate_hz=fast", {"key 'rate_hz'", "'fast' is not a number", "allowed: [50, 8000]"}},
+        BadParam{"PlantUnknownKey", "swiftlet_plant", "rate=5", {"unknown key 'rate'", "known keys: vehicle_file, rate_hz"}},
+        BadParam{"PlantSeedNegative", "swiftlet_plant", "imu.seed=-1", {"key 'imu.seed'", "allowed"}},
+        BadParam{"PlantVehicleFileMissing", "swiftlet_plant", "vehicle_file=/nonexistent.yaml", {"/nonexistent.yaml: cannot open"}},
+        BadParam{"AttitudeSourceNotAllowed", "swiftlet_attitude", "attitude_source=gps", {"key 'attitude_source'", "'gps'", "allowed: truth, estimator"}},
+        BadParam{"AttitudeFilterCutoffZero", "swiftlet_attitude", "indi.filter_cutoff_hz=0", {"key 'indi.filter_cutoff_hz'", "value 0", "[1, 200]"}},
+        BadParam{"AttitudeVectorWrongLength", "swiftlet_attitude", "indi.g1_roll=[1, 2]", {"key 'indi.g1_roll'", "not a list of 4 numbers"}}),
+    [](const ::testing::TestParamInfo<BadParam>& param_info) { return std::string(param_info.param.name); });
 
 TEST(Processes, BadParameterFileNamesTheFile) {
   const std::string file = temp_file("bad_vehicle.yaml");

@@ -1,0 +1,191 @@
+// The guidance process: copies the newest estimate and the flightplan in, advances the mission,
+// calls the controller of the active leg and publishes the attitude setpoint and the status.
+
+#include "common/component.hpp"
+#include "common/eigen_msg.hpp"
+#include "common/paths.hpp"
+#include "common/time.hpp"
+#include "components/guidance/controller.hpp"
+#include "components/guidance/flightplan_file.hpp"
+#include "components/guidance/guidance_node_params.hpp"
+#include "components/guidance/mission.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+
+namespace swiftlet::guidance {
+namespace {
+
+Flightplan from_msg(const msg::Flightplan& m) {
+  Flightplan p;
+  p.id = m.plan_id();
+  p.laps = m.laps();
+  for (const auto& w : m.waypoints()) {
+    Waypoint wp;
+    wp.p_W = to_eigen(w.p_W());
+    wp.speed_mps = w.speed_mps();
+    wp.acceptance_radius_m = w.acceptance_radius_m();
+    wp.heading_rad = w.heading_rad();
+    wp.controller = w.controller();
+    p.waypoints.push_back(wp);
+  }
+  return p;
+}
+
+msg::GuidanceMode to_msg(Mode m) {
+  switch (m) {
+    case Mode::Accelerate: return msg::GUIDANCE_ACCELERATE;
+    case Mode::Transition: return msg::GUIDANCE_TRANSITION;
+    case Mode::Brake: return msg::GUIDANCE_BRAKE;
+    case Mode::Pid: return msg::GUIDANCE_PID;
+    case Mode::Hold: return msg::GUIDANCE_HOLD;
+  }
+  return msg::GUIDANCE_HOLD;
+}
+
+class GuidanceNode {
+ public:
+  GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p) : ctx_(ctx), p_(p) {
+    for (const char* variant : {"bangbang", "bangbang-comp", "pid"}) {
+      GuidanceParams gp = p.guidance;
+      gp.controller = variant;
+      controllers_[variant] = make_controller(gp);
+    }
+    if (!p.flightplan_file.empty()) pending_ = load_flightplan(resolve_deploy_path(p.flightplan_file));
+    state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "sensor");
+    plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
+    setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
+    status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
+    ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.rate_hz, p.guidance.controller,
+                  p.ownership_strength, p.flightplan_file.empty() ? "" : ", flightplan " + p.flightplan_file);
+  }
+
+ private:
+  void take_flightplans() {
+    plan_sub_->drain([&](const msg::Flightplan& m) {
+      Flightplan plan = from_msg(m);
+      if (const std::string err = plan.validate(); !err.empty()) {
+        ctx_.node.drops().add(topics::kFlightplan, "invalid");
+        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan, m.plan_id(), err);
+        return;
+      }
+      if (mission_ && mission_->plan().id == plan.id) return;  // the same plan again (transient local)
+      pending_ = std::move(plan);
+    });
+  }
+
+  Controller& controller_for(const Waypoint& w) {
+    return *controllers_.at(w.controller.empty() ? p_.guidance.controller : w.controller);
+  }
+
+  void tick(std::int64_t now_ns) {
+    take_flightplans();
+    const auto state = state_sub_->latest();
+    if (!state) {
+      ctx_.health.set(msg::HEALTH_STARTING, "waiting for estimator/state");
+      return;
+    }
+    if (ns_to_s(now_ns - static_cast<std::int64_t>(state->stamp_ns())) > p_.state_timeout_s) {
+      ctx_.health.set(msg::HEALTH_DEGRADED, "estimator/state stale: no setpoints");
+      return;
+    }
+    if (state->seq() == last_state_seq_ && have_state_) return;  // act on each estimate once
+    last_state_seq_ = state->seq();
+    have_state_ = true;
+    const Eigen::Vector3d p_WB = to_eigen(state->p_WB());
+    const Eigen::Vector3d v_WB_W = to_eigen(state->v_WB_W());
+    if (!p_WB.allFinite() || !v_WB_W.allFinite() || !is_unit_quaternion(state->q_WB())) {
+      ctx_.node.drops().add(topics::kState, "nan");
+      return;
+    }
+    if (pending_) {
+      mission_.emplace(std::move(*pending_), p_.mission, p_WB);
+      pending_.reset();
+      for (auto& [name, c] : controllers_) c->reset();
+      ctx_.log->info("flying flightplan {}: {} waypoints, {} laps", mission_->plan().id,
+                     mission_->plan().waypoints.size(), mission_->plan().laps);
+    }
+    if (!mission_) {
+      ctx_.health.set(msg::HEALTH_STARTING, "waiting for mission/flightplan");
+      return;
+    }
+    if (mission_->update(p_WB, v_WB_W)) {
+      ctx_.log->info("waypoint {} (lap {})", mission_->index(), mission_->lap());
+      for (auto& [name, c] : controllers_) c->reset();
+    }
+    const Waypoint& w = mission_->active();
+    Target target;
+    target.p_WT = w.p_W;
+    target.desired_speed_mps = w.speed_mps;
+    target.acceptance_radius_m = w.acceptance_radius_m;
+    target.heading_rad = w.heading_rad;
+    Controller& controller = controller_for(w);
+    const GuidanceState gs = GuidanceState::from_quaternion(p_WB, v_WB_W, to_quat(state->q_WB()));
+    const auto t_start = std::chrono::steady_clock::now();
+    const GuidanceOutput out = controller.update(gs, target, ns_to_s(static_cast<std::int64_t>(state->stamp_ns())));
+    const auto solve_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_start);
+
+    const Eigen::Quaterniond q_sp = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()) *
+                                    Eigen::AngleAxisd(out.pitch_rad, Eigen::Vector3d::UnitY()) *
+                                    Eigen::AngleAxisd(out.roll_rad, Eigen::Vector3d::UnitX());
+    msg::AttitudeSetpoint sp;
+    sp.vehicle_id(static_cast<std::uint32_t>(p_.vehicle_id));
+    sp.stamp_ns(static_cast<std::uint64_t>(now_ns));
+    sp.origin_ns(state->origin_ns());
+    sp.q_WB(to_array(q_sp));
+    sp.thrust_n(out.thrust_n);
+    sp.w_WB_B_ff(nan_array<3>());
+    sp.source(std::string(controller.name()));
+    setpoint_pub_->publish(sp);
+
+    const GuidanceStatus& s = out.status;
+    const bool bang = s.mode == Mode::Accelerate || s.mode == Mode::Transition || s.mode == Mode::Brake;
+    msg::GuidanceStatus st;
+    st.stamp_ns(state->stamp_ns());
+    st.origin_ns(state->origin_ns());
+    st.controller(std::string(controller.name()));
+    st.mode(to_msg(s.mode));
+    st.waypoint_index(static_cast<std::uint32_t>(mission_->index()));
+    st.saturated_axis(bang ? (s.axis == Axis::X ? 'x' : 'y') : ' ');
+    st.switch_time_s(s.switch_time_s);
+    st.arrival_time_s(s.arrival_time_s);
+    st.saturation_angle_rad(bang ? s.saturation_angle_rad : std::nan(""));
+    st.lateral_angle_rad(bang ? s.lateral_angle_rad : std::nan(""));
+    st.evaluations(static_cast<std::uint32_t>(s.evaluations));
+    st.solve_time_ns(static_cast<std::uint64_t>(solve_ns.count()));
+    st.reason(std::string(to_string(s.reason)).substr(0, 31));
+    status_pub_->publish(st);
+
+    if (!state->position_trusted()) {
+      ctx_.health.set(msg::HEALTH_DEGRADED, "estimate not trusted (mocap outage)");
+    } else {
+      ctx_.health.set(msg::HEALTH_OK, mission_->done() ? "flightplan done: holding the last waypoint" : "flying");
+    }
+  }
+
+  ComponentContext& ctx_;
+  GuidanceNodeParams p_;
+  std::map<std::string, std::unique_ptr<Controller>> controllers_;
+  std::optional<Flightplan> pending_;
+  std::optional<Mission> mission_;
+  std::uint64_t last_state_seq_ = 0;
+  bool have_state_ = false;
+  std::unique_ptr<Subscriber<msg::StateEstimate>> state_sub_;
+  std::unique_ptr<Subscriber<msg::Flightplan>> plan_sub_;
+  std::unique_ptr<Publisher<msg::AttitudeSetpoint>> setpoint_pub_;
+  std::unique_ptr<Publisher<msg::GuidanceStatus>> status_pub_;
+};
+
+}  // namespace
+}  // namespace swiftlet::guidance
+
+int main(int argc, char** argv) {
+  using namespace swiftlet;
+  return run_component<guidance::GuidanceNodeParams>(argc, argv, "guidance", "swiftlet guidance (bang-bang MPC or PID)",
+                                                     [](ComponentContext& ctx, const guidance::GuidanceNodeParams& p) {
+                                                       return std::make_unique<guidance::GuidanceNode>(ctx, p);
+                                                     });
+}

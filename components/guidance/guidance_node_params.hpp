@@ -1,0 +1,32 @@
+#pragma once
+#include "components/guidance/mission.hpp"
+#include "components/guidance/params.hpp"
+
+#include <string>
+
+namespace swiftlet::guidance {
+
+/// Parameters of the guidance process: the controllers' plus how the node feeds them.
+struct GuidanceNodeParams {
+  double rate_hz = 512.0;                 // Hz, control loop rate
+  std::string flightplan_file;            // flightplan flown from the start; empty: wait for mission/flightplan
+  double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
+  int vehicle_id = 0;                     // key of the AttitudeSetpoint instance
+  int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
+  MissionParams mission;
+  GuidanceParams guidance;
+
+  template <class V>
+  void visit(V& v) {
+    v.number("rate_hz", rate_hz, 10.0, 4000.0, "Hz, control loop rate");
+    v.text("flightplan_file", flightplan_file, "flightplan YAML flown from the start; empty: wait for the topic");
+    v.number("state_timeout_s", state_timeout_s, 0.005, 5.0, "s, no setpoint is published from an older estimate");
+    v.number("vehicle_id", vehicle_id, 0, 1 << 30, "key of the setpoint instance");
+    v.number("ownership_strength", ownership_strength, 0, 1 << 30,
+             "exclusive-ownership strength of guidance/attitude_setpoint (primary 20, standby 10)");
+    v.group("mission", mission);
+    v.group("guidance", guidance);
+  }
+};
+
+}  // namespace swiftlet::guidance

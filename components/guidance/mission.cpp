@@ -1,0 +1,62 @@
+#include "components/guidance/mission.hpp"
+
+#include <cmath>
+
+namespace swiftlet::guidance {
+
+std::string Flightplan::validate() const {
+  if (laps < 1) return "laps must be at least 1";
+  if (waypoints.empty()) return "the flightplan has no waypoints";
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& w = waypoints[i];
+    const std::string at = "waypoint " + std::to_string(i) + ": ";
+    if (!w.p_W.allFinite()) return at + "position is not finite";
+    if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0.0 && w.speed_mps <= 30.0)) {
+      return at + "speed_mps must be in [0, 30]";
+    }
+    if (!(std::isfinite(w.acceptance_radius_m) && w.acceptance_radius_m > 0.0 && w.acceptance_radius_m <= 10.0)) {
+      return at + "acceptance_radius_m must be in (0, 10]";
+    }
+    if (std::isinf(w.heading_rad)) return at + "heading must be finite or NaN (keep)";
+    if (!w.controller.empty() && w.controller != "bangbang" && w.controller != "bangbang-comp" && w.controller != "pid") {
+      return at + "controller '" + w.controller + "' is not allowed; allowed: bangbang, bangbang-comp, pid";
+    }
+  }
+  return {};
+}
+
+Mission::Mission(Flightplan plan, const MissionParams& params, const Eigen::Vector3d& p_start_W)
+    : plan_(std::move(plan)), params_(params), leg_start_(p_start_W) {}
+
+bool Mission::reached(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W) const {
+  const Waypoint& w = active();
+  const double distance = (p_WB - w.p_W).norm();
+  if (w.speed_mps <= 0.0) return distance < w.acceptance_radius_m && v_WB_W.norm() < params_.rest_speed_mps;
+  if (distance < w.acceptance_radius_m) return true;
+  const Eigen::Vector3d leg = w.p_W - leg_start_;
+  if (leg.norm() < 1e-6) return false;
+  return (p_WB - w.p_W).dot(leg.normalized()) > 0.0;
+}
+
+bool Mission::update(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W) {
+  bool changed = false;
+  // One waypoint per update at most, so the event order stays visible in the recording.
+  if (!done_ && reached(p_WB, v_WB_W)) {
+    const bool last = index_ + 1 == plan_.waypoints.size();
+    if (last && lap_ + 1 >= plan_.laps) {
+      done_ = true;
+    } else {
+      leg_start_ = active().p_W;
+      if (last) {
+        index_ = 0;
+        ++lap_;
+      } else {
+        ++index_;
+      }
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace swiftlet::guidance
