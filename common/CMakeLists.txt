@@ -8,6 +8,7 @@ add_library(swiftlet_common STATIC
   dds_node.cpp
   executor.cpp
   health.cpp
+  lockstep.cpp
   logging.cpp
   paths.cpp
   process.cpp

@@ -13,6 +13,7 @@
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"
 #include "common/health.hpp"
+#include "common/lockstep.hpp"
 #include "common/logging.hpp"
 #include "common/params.hpp"
 #include "common/signals.hpp"
@@ -21,6 +22,7 @@
 
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -44,7 +46,14 @@ struct CommonOptions {
   std::string log_dir;                 // empty: default_log_dir()
   double health_rate_hz = 2.0;         // Hz
   bool print_params = false;           // print the effective parameters as YAML and exit
+  bool lockstep = false;               // --lockstep: step on sim/clock (follower)
+  int lockstep_master = -1;            // --lockstep-master N: be the clock master for N followers
+  double lockstep_end_s = 0.0;         // master: stop after this sim time, s (0: never)
+  double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
 };
+
+/// The executor the options ask for: real time, lockstep follower or lockstep master.
+std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node);
 
 void add_common_options(CLI::App& app, CommonOptions& o);
 
@@ -83,27 +92,45 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
     return params::kParamErrorExitCode;
   }
 
-  RealTimeExecutor executor;
+  // Signals are blocked before DDS starts its threads; the executor they stop comes later.
+  std::mutex executor_mutex;
+  Executor* running = nullptr;
+  bool stop_early = false;
   ShutdownSignals signals([&](int sig) {
     log->info("signal {}: stopping", sig);
-    executor.stop();
+    std::lock_guard lock(executor_mutex);
+    stop_early = true;
+    if (running) running->stop();
   });
   try {
     const int domain = opts.domain >= 0 ? opts.domain : domain_from_env(0);
     Node node(NodeOptions{opts.name, domain, opts.qos_file});
-    HealthReporter health(node, executor, log, opts.health_rate_hz);
-    ComponentContext ctx{node, executor, health, log};
-    log->info("starting on domain {} with parameters {}", domain, opts.params_file.empty() ? "(defaults)" : opts.params_file);
+    std::unique_ptr<Executor> executor = make_executor(opts, node);
     {
+      std::lock_guard lock(executor_mutex);
+      running = executor.get();
+      if (stop_early) executor->stop();
+    }
+    node.set_gated(opts.lockstep || opts.lockstep_master >= 0);
+    {
+      HealthReporter health(node, *executor, log, opts.health_rate_hz);
+      ComponentContext ctx{node, *executor, health, log};
+      log->info("starting on domain {} ({}) with parameters {}", domain,
+                opts.lockstep ? "lockstep" : opts.lockstep_master >= 0 ? "lockstep master" : "real time",
+                opts.params_file.empty() ? "(defaults)" : opts.params_file);
       auto component = make(ctx, p);
-      executor.spin();
+      executor->spin();
       log->info("stopping");
     }
+    std::lock_guard lock(executor_mutex);
+    running = nullptr;
   } catch (const params::ParamError& e) {
     log->error("parameter error: {}", e.what());
     return params::kParamErrorExitCode;
   } catch (const std::exception& e) {
     log->critical("{}", e.what());
+    std::lock_guard lock(executor_mutex);
+    running = nullptr;
     return 1;
   }
   log->info("stopped");

@@ -5,6 +5,7 @@
 
 #include "common/paths.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -118,6 +119,58 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;
+}
+
+void Node::add(CountedWriter* w) {
+  std::lock_guard lock(registry_mutex_);
+  writers_.push_back(w);
+}
+
+void Node::remove(CountedWriter* w) {
+  std::lock_guard lock(registry_mutex_);
+  writers_.erase(std::remove(writers_.begin(), writers_.end(), w), writers_.end());
+}
+
+void Node::add(GatedReader* r) {
+  std::lock_guard lock(registry_mutex_);
+  readers_.push_back(r);
+}
+
+void Node::remove(GatedReader* r) {
+  std::lock_guard lock(registry_mutex_);
+  readers_.erase(std::remove(readers_.begin(), readers_.end(), r), readers_.end());
+}
+
+std::map<std::string, std::uint64_t> Node::published_counts() const {
+  std::lock_guard lock(registry_mutex_);
+  std::map<std::string, std::uint64_t> counts;
+  for (const auto* w : writers_) counts[w->topic()] += w->published();
+  return counts;
+}
+
+std::vector<GatedReader*> Node::readers() const {
+  std::lock_guard lock(registry_mutex_);
+  return readers_;
+}
+
+void Node::notify_arrival() {
+  {
+    std::lock_guard lock(arrival_mutex_);
+    ++arrivals_;
+  }
+  arrival_cv_.notify_all();
+}
+
+bool Node::wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock lock(arrival_mutex_);
+  while (!pred()) {
+    // Arrivals bump the counter under the mutex, so a notification between pred() and the wait
+    // is not lost.
+    const std::uint64_t seen = arrivals_;
+    if (!arrival_cv_.wait_until(lock, deadline, [&] { return arrivals_ != seen; })) return pred();
+  }
+  return true;
 }
 
 }  // namespace swiftlet

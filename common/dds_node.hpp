@@ -15,6 +15,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -24,6 +26,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace swiftlet {
 
@@ -44,6 +47,27 @@ int domain_from_env(int fallback);
 /// The QoS file from SWIFTLET_QOS_FILE when set, else the one in the source tree's deploy/.
 std::string default_qos_file();
 
+/// The topic and count of one writer, for the lockstep clock (Clock carries per-topic counts).
+class CountedWriter {
+ public:
+  virtual ~CountedWriter() = default;
+  virtual const std::string& topic() const = 0;
+  virtual std::uint64_t published() const = 0;
+};
+
+/// What the lockstep clock needs of every reader: its topic, how many samples arrived, and a way
+/// to hold samples back until the clock says they were published before the current tick.
+class GatedReader {
+ public:
+  virtual ~GatedReader() = default;
+  virtual const std::string& topic() const = 0;
+  virtual std::uint64_t arrived() const = 0;
+  /// Writers currently matched (discovery).
+  virtual int matched_writers() const = 0;
+  /// Makes the first `count` arrived samples visible; every arrived sample when count is empty.
+  virtual void release(std::optional<std::uint64_t> count) = 0;
+};
+
 template <class T>
 class Publisher;
 template <class T>
@@ -60,25 +84,46 @@ class Node {
   int domain_id() const { return options_.domain_id; }
   DropCounter& drops() { return drops_; }
 
+  /// Lockstep: readers created afterwards hold arrived samples until GatedReader::release().
+  /// Real time (the default): samples are visible as they arrive.
+  void set_gated(bool gated) { gated_ = gated; }
+  bool gated() const { return gated_; }
+
   /// A writer on topic with the named profile; ownership_strength overrides the profile's.
+  /// Publishers and subscribers must be destroyed before their node.
   template <class T>
   std::unique_ptr<Publisher<T>> publisher(const std::string& topic, const std::string& profile,
                                           std::optional<std::int32_t> ownership_strength = {}) {
-    return std::make_unique<Publisher<T>>(create_writer(topic_for<T>(topic), profile, ownership_strength),
-                                          publisher_, topic);
+    return std::unique_ptr<Publisher<T>>(
+        new Publisher<T>(*this, create_writer(topic_for<T>(topic), profile, ownership_strength), publisher_, topic));
   }
 
   /// A reader on topic with the named profile; see Subscriber for how samples are delivered.
   template <class T>
   std::unique_ptr<Subscriber<T>> subscriber(const std::string& topic, const std::string& profile,
                                             std::size_t queue_depth = 64) {
-    auto sub = std::unique_ptr<Subscriber<T>>(new Subscriber<T>(topic, queue_depth, drops_));
+    auto sub = std::unique_ptr<Subscriber<T>>(new Subscriber<T>(*this, topic, queue_depth, gated_));
     sub->reader_ = create_reader(topic_for<T>(topic), profile, sub.get());
     sub->subscriber_ = subscriber_;
     return sub;
   }
 
+  /// Samples published so far per topic by this node's writers.
+  std::map<std::string, std::uint64_t> published_counts() const;
+  /// Every reader of this node (lockstep gating).
+  std::vector<GatedReader*> readers() const;
+
+  /// Wakes wait_for_arrival(); readers call it for every sample.
+  void notify_arrival();
+  /// Blocks until pred() holds (checked on every arrival) or timeout; returns pred().
+  bool wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout);
+
  private:
+  template <class T>
+  friend class Publisher;
+  template <class T>
+  friend class Subscriber;
+
   template <class T>
   eprosima::fastdds::dds::Topic* topic_for(const std::string& topic) {
     return find_or_create_topic(topic, TypeSupportOf<T>::name,
@@ -90,6 +135,10 @@ class Node {
                                                     std::optional<std::int32_t> strength);
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                                     eprosima::fastdds::dds::DataReaderListener* listener);
+  void add(CountedWriter* w);
+  void remove(CountedWriter* w);
+  void add(GatedReader* r);
+  void remove(GatedReader* r);
 
   NodeOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -98,17 +147,23 @@ class Node {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::mutex mutex_;
   DropCounter drops_;
+  bool gated_ = false;
+  mutable std::mutex registry_mutex_;
+  std::vector<CountedWriter*> writers_;
+  std::vector<GatedReader*> readers_;
+  std::mutex arrival_mutex_;
+  std::condition_variable arrival_cv_;
+  std::uint64_t arrivals_ = 0;
 };
 
 /// Writes samples of T; counts what it published (the lockstep protocol reads the count).
 template <class T>
-class Publisher {
+class Publisher final : public CountedWriter {
  public:
-  Publisher(eprosima::fastdds::dds::DataWriter* writer, eprosima::fastdds::dds::Publisher* owner, std::string topic)
-      : writer_(writer), owner_(owner), topic_(std::move(topic)) {}
   Publisher(const Publisher&) = delete;
   Publisher& operator=(const Publisher&) = delete;
-  ~Publisher() {
+  ~Publisher() override {
+    node_.remove(this);
     if (writer_) owner_->delete_datawriter(writer_);
   }
 
@@ -119,8 +174,8 @@ class Publisher {
     if (ok) published_.fetch_add(1);
     return ok;
   }
-  std::uint64_t published() const { return published_.load(); }
-  const std::string& topic() const { return topic_; }
+  std::uint64_t published() const override { return published_.load(); }
+  const std::string& topic() const override { return topic_; }
   /// Count of readers currently matched (discovery).
   int matched_subscribers() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
@@ -129,6 +184,14 @@ class Publisher {
   }
 
  private:
+  friend class Node;
+  Publisher(Node& node, eprosima::fastdds::dds::DataWriter* writer, eprosima::fastdds::dds::Publisher* owner,
+            std::string topic)
+      : node_(node), writer_(writer), owner_(owner), topic_(std::move(topic)) {
+    node_.add(this);
+  }
+
+  Node& node_;
   eprosima::fastdds::dds::DataWriter* writer_;
   eprosima::fastdds::dds::Publisher* owner_;
   std::string topic_;
@@ -137,14 +200,17 @@ class Publisher {
 
 /// Receives samples of T on a DDS listener thread. A loop either reads the newest sample
 /// (latest()) or drains every sample received since the last drain, oldest first (drain()).
-/// A callback set with on_sample() runs on the listener thread (event-driven components).
-/// The queue keeps queue_depth samples; older ones are dropped and counted as "queue-overflow".
+/// A callback set with on_sample() runs for each sample as it becomes visible: on the listener
+/// thread in real time, on the executor thread in lockstep (where samples become visible only
+/// when the clock releases them). The queue keeps queue_depth samples; older ones are dropped
+/// and counted as "queue-overflow". A depth of 0 keeps no queue (latest() and callbacks only).
 template <class T>
-class Subscriber final : public eprosima::fastdds::dds::DataReaderListener {
+class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, public GatedReader {
  public:
   Subscriber(const Subscriber&) = delete;
   Subscriber& operator=(const Subscriber&) = delete;
   ~Subscriber() override {
+    node_.remove(static_cast<GatedReader*>(this));
     if (reader_) {
       reader_->set_listener(nullptr);
       subscriber_->delete_datareader(reader_);
@@ -173,29 +239,41 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener {
     callback_ = std::move(callback);
   }
 
+  /// Samples made visible so far.
   std::uint64_t received() const { return received_.load(); }
-  const std::string& topic() const { return topic_; }
+  /// Samples that arrived so far (visible or held back by the lockstep gate).
+  std::uint64_t arrived() const override { return arrived_.load(); }
+  const std::string& topic() const override { return topic_; }
   /// Count of writers currently matched (discovery).
   int matched_publishers() const { return matched_.load(); }
+  int matched_writers() const override { return matched_.load(); }
+
+  void release(std::optional<std::uint64_t> count) override {
+    std::deque<T> ready;
+    {
+      std::lock_guard lock(mutex_);
+      while (!pending_.empty() && (!count || released_ < *count)) {
+        ready.push_back(std::move(pending_.front()));
+        pending_.pop_front();
+        ++released_;
+      }
+    }
+    for (const auto& s : ready) make_visible(s);
+  }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      std::function<void(const T&)> cb;
-      {
+      if (gated_) {
         std::lock_guard lock(mutex_);
-        latest_ = sample;
-        if (queue_.size() >= depth_) {
-          queue_.pop_front();
-          drops_.add(topic_, "queue-overflow");
-        }
-        queue_.push_back(sample);
-        cb = callback_;
+        pending_.push_back(sample);
+      } else {
+        make_visible(sample);
       }
-      received_.fetch_add(1);
-      if (cb) cb(sample);
+      arrived_.fetch_add(1);
+      node_.notify_arrival();
     }
   }
 
@@ -206,19 +284,43 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   friend class Node;
-  Subscriber(std::string topic, std::size_t depth, DropCounter& drops)
-      : topic_(std::move(topic)), depth_(depth), drops_(drops) {}
+  Subscriber(Node& node, std::string topic, std::size_t depth, bool gated)
+      : node_(node), topic_(std::move(topic)), depth_(depth), gated_(gated) {
+    node_.add(static_cast<GatedReader*>(this));
+  }
 
+  void make_visible(const T& sample) {
+    std::function<void(const T&)> cb;
+    {
+      std::lock_guard lock(mutex_);
+      latest_ = sample;
+      if (depth_ > 0) {
+        if (queue_.size() >= depth_) {
+          queue_.pop_front();
+          node_.drops().add(topic_, "queue-overflow");
+        }
+        queue_.push_back(sample);
+      }
+      cb = callback_;
+    }
+    received_.fetch_add(1);
+    if (cb) cb(sample);
+  }
+
+  Node& node_;
   std::string topic_;
   std::size_t depth_;
-  DropCounter& drops_;
+  bool gated_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   mutable std::mutex mutex_;
   std::optional<T> latest_;
   std::deque<T> queue_;
+  std::deque<T> pending_;
+  std::uint64_t released_ = 0;
   std::function<void(const T&)> callback_;
   std::atomic<std::uint64_t> received_{0};
+  std::atomic<std::uint64_t> arrived_{0};
   std::atomic<int> matched_{0};
 };
 

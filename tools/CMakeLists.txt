@@ -1,7 +1,32 @@
 # The swiftlet command line (build/bin/swiftlet) and the libraries behind its verbs.
+find_package(nlohmann_json REQUIRED)
+
 add_library(swiftlet_tools STATIC attitude_steps.cpp)
 target_link_libraries(swiftlet_tools PUBLIC swiftlet_params Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp)
+# Metrics, plots and the HTML report of a recorded run.
+add_library(swiftlet_report STATIC
+  report/run_data.cpp
+  report/metrics.cpp
+  report/finish_run.cpp
+  report/build_report.cpp)
+target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nlohmann_json::nlohmann_json Eigen3::Eigen
+  swiftlet_root_include PRIVATE swiftlet_warnings)
+
+# Scenarios and the launcher.
+add_library(swiftlet_launch STATIC
+  launch/scenario.cpp
+  launch/launcher.cpp
+  launch/launch_command.cpp)
+target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
+  PRIVATE swiftlet_warnings)
+
+# In-process closed loop (plant + INDI + guidance, no DDS) and the transition-loss fit.
+add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp)
+target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_params
+  swiftlet_root_include PRIVATE swiftlet_warnings)
+
+add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
-target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_common swiftlet_sim swiftlet_guidance swiftlet_warnings)
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
+  swiftlet_guidance swiftlet_warnings)

@@ -75,7 +75,9 @@ int run_demo(const DemoOptions& o) {
   plant_set.insert(plant_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
   std::vector<std::unique_ptr<ChildProcess>> children;
   children.push_back(start("plant", plant_set));
-  children.push_back(start("attitude", o.attitude_set));
+  std::vector<std::string> attitude_set = o.attitude_set;
+  attitude_set.insert(attitude_set.begin(), "attitude_source=truth");  // no estimator in this demo
+  children.push_back(start("attitude", attitude_set));
 
   Node node(NodeOptions{"demo", domain, ""});
   auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");

@@ -1,5 +1,7 @@
 // The swiftlet command line: one executable, one subcommand per verb.
 #include "tools/demo_command.hpp"
+#include "tools/launch/launch_command.hpp"
+#include "tools/fit_transition_command.hpp"
 #include "tools/plan_command.hpp"
 
 #include <CLI/CLI.hpp>
@@ -9,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   swiftlet::tools::add_demo_command(app);
   swiftlet::tools::add_plan_command(app);
+  swiftlet::launch::add_launch_command(app);
+  swiftlet::tools::add_fit_transition_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

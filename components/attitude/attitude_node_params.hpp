@@ -8,7 +8,7 @@ namespace swiftlet::attitude {
 /// Parameters of the attitude process: the INDI controller's plus how the node feeds it.
 struct AttitudeNodeParams {
   double rate_hz = 512.0;                              // Hz, control loop rate
-  std::string attitude_source = "truth";               // where q_WB comes from: "truth" (sim/truth) or "estimator"
+  std::string attitude_source = "estimator";           // where q_WB comes from: "estimator" or "truth" (sim/truth)
   double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
   double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
   std::string vehicle_file = "vehicles/bebop.yaml";    // for the hover thrust and thrust limit
@@ -18,7 +18,7 @@ struct AttitudeNodeParams {
   void visit(V& v) {
     v.number("rate_hz", rate_hz, 50.0, 4000.0, "Hz, control loop rate");
     v.choice("attitude_source", attitude_source, {"truth", "estimator"},
-             "attitude input: sim/truth (before an estimator runs) or estimator/state");
+             "attitude input: estimator/state, or sim/truth (flying without an estimator, as the demo does)");
     v.number("setpoint_timeout_s", setpoint_timeout_s, 0.005, 5.0,
              "s, a setpoint older than this is stale: fly level at hover thrust");
     v.number("input_timeout_s", input_timeout_s, 0.005, 5.0, "s, IMU or attitude older than this: hold the last command");

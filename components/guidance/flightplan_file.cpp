@@ -49,10 +49,11 @@ Flightplan load_flightplan(const std::string& path) {
     throw ParamError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw ParamError(path + ": a flightplan is a map with keys id, laps, waypoints");
-  only_keys(root, {"id", "laps", "waypoints"}, path);
+  only_keys(root, {"id", "laps", "loop_start", "waypoints"}, path);
   Flightplan plan;
   plan.id = read<std::uint32_t>(root, "id", path, "a non-negative integer", 1);
   plan.laps = read<std::uint32_t>(root, "laps", path, "an integer >= 1", 1);
+  plan.loop_start = read<std::uint32_t>(root, "loop_start", path, "a waypoint index", 0);
   const YAML::Node wps = root["waypoints"];
   if (!wps.IsSequence() || wps.size() == 0) throw ParamError(path + ": key 'waypoints' must be a non-empty list");
   if (wps.size() > 64) throw ParamError(path + ": at most 64 waypoints; allowed: 1 to 64");

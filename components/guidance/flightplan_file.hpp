@@ -5,7 +5,8 @@
 
 namespace swiftlet::guidance {
 
-/// Reads a flightplan YAML file (deploy/flightplans/): `id`, `laps`, and `waypoints`, each with
+/// Reads a flightplan YAML file (deploy/flightplans/): `id`, `laps`, `loop_start` (laps restart at
+/// this waypoint) and `waypoints`, each with
 /// `p_W` [north, east, down] m, `speed_mps`, `acceptance_radius_m`, optional `heading_deg` and
 /// `controller`. Throws params::ParamError naming the file, the key and what is allowed.
 Flightplan load_flightplan(const std::string& path);

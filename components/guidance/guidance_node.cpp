@@ -22,6 +22,7 @@ Flightplan from_msg(const msg::Flightplan& m) {
   Flightplan p;
   p.id = m.plan_id();
   p.laps = m.laps();
+  p.loop_start = m.loop_start();
   for (const auto& w : m.waypoints()) {
     Waypoint wp;
     wp.p_W = to_eigen(w.p_W());
@@ -148,7 +149,10 @@ class GuidanceNode {
     st.origin_ns(state->origin_ns());
     st.controller(std::string(controller.name()));
     st.mode(to_msg(s.mode));
+    st.plan_id(mission_->plan().id);
     st.waypoint_index(static_cast<std::uint32_t>(mission_->index()));
+    st.lap(mission_->lap());
+    st.flightplan_done(mission_->done());
     st.saturated_axis(bang ? (s.axis == Axis::X ? 'x' : 'y') : ' ');
     st.switch_time_s(s.switch_time_s);
     st.arrival_time_s(s.arrival_time_s);

@@ -7,6 +7,7 @@ namespace swiftlet::guidance {
 std::string Flightplan::validate() const {
   if (laps < 1) return "laps must be at least 1";
   if (waypoints.empty()) return "the flightplan has no waypoints";
+  if (loop_start >= waypoints.size()) return "loop_start must index a waypoint (0 to " + std::to_string(waypoints.size() - 1) + ")";
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Waypoint& w = waypoints[i];
     const std::string at = "waypoint " + std::to_string(i) + ": ";
@@ -48,7 +49,7 @@ bool Mission::update(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W)
     } else {
       leg_start_ = active().p_W;
       if (last) {
-        index_ = 0;
+        index_ = plan_.loop_start;
         ++lap_;
       } else {
         ++index_;

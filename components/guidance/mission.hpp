@@ -21,7 +21,8 @@ struct Waypoint {
 
 struct Flightplan {
   std::uint32_t id = 0;
-  std::uint32_t laps = 1;                         // passes over the waypoint list, >= 1
+  std::uint32_t laps = 1;                         // passes over waypoints[loop_start:], >= 1
+  std::uint32_t loop_start = 0;                   // laps restart here; earlier waypoints (take-off) fly once
   std::vector<Waypoint> waypoints;
   /// "" when usable, else what is wrong (naming the waypoint index and field).
   std::string validate() const;

@@ -51,14 +51,12 @@ struct LinearLossParams {
 };
 
 /// Time, position and speed lost in one kind of attitude transition (seed Part I section V,
-/// section VI-B, Table II). The seed fits these by least squares to flight data and does not
-/// publish the coefficients; the defaults are a first-order estimate for the Table I vehicle:
-/// the rotation takes about angle / (2 pi rad/s) plus spin-up, the thrust along the leg averages
-/// out over the rotation, and drag (Cd / m = 1.26 1/s) takes speed meanwhile. Refit them to your vehicle.
+/// section VI-B, Table II); how they are measured: tools/transition_samples.hpp. Without
+/// coefficients a model predicts no loss.
 struct TransitionModelParams {
-  LinearLossParams dt_s{0.03, 0.0, 0.16};     // s, time lost
-  LinearLossParams dp_m{0.0, 0.32, 0.0};      // m, distance travelled toward the target
-  LinearLossParams dv_mps{0.0, -0.45, 0.0};    // m/s, change of speed toward the target
+  LinearLossParams dt_s;     // s, time lost
+  LinearLossParams dp_m;     // m, distance travelled toward the target
+  LinearLossParams dv_mps;   // m/s, change of speed toward the target
 
   template <class V>
   void visit(V& v) {
@@ -68,11 +66,22 @@ struct TransitionModelParams {
   }
 };
 
-/// Used by the bangbang-comp controller variant only.
+/// Used by the bangbang-comp controller variant only. The seed fits its models to flight data
+/// and does not publish the coefficients. These defaults are deploy/params/bebop_transition.yaml,
+/// fitted by `swiftlet fit-transition --generate` (the command is in that file's header) to
+/// in-process flights of deploy/vehicles/bebop.yaml with 20-40 deg max tilt; regenerate both
+/// together, and refit to recordings of your vehicle. Each model is
+/// {dt_s, dp_m, dv_mps}, each {intercept, per_speed, per_angle}.
 struct TransitionCompensationParams {
-  TransitionModelParams pitch_forward;
-  TransitionModelParams pitch_backward;
-  TransitionModelParams roll;
+  TransitionModelParams pitch_forward{.dt_s = {0.0563518, -0.000785929, 0.132632},
+                                      .dp_m = {-0.47221, 0.189688, 0.441716},
+                                      .dv_mps = {0.536865, -0.19501, -0.43303}};
+  TransitionModelParams pitch_backward{.dt_s = {0.0571026, -0.00123605, 0.134001},
+                                       .dp_m = {-0.485874, 0.191574, 0.444015},
+                                       .dv_mps = {0.559768, -0.205974, -0.411223}};
+  TransitionModelParams roll{.dt_s = {0.0583283, -5.19895e-05, 0.128202},
+                             .dp_m = {-0.493003, 0.179305, 0.497048},
+                             .dv_mps = {0.553429, -0.195556, -0.443668}};
 
   template <class V>
   void visit(V& v) {
@@ -126,10 +135,15 @@ struct AltitudeParams {
 
 /// The PID baseline (seed Part I section VI-A): position -> velocity -> acceleration -> attitude,
 /// one set of gains for every manoeuvre. Also the handover controller of bang-bang.
+/// The gains were tuned in the plant + INDI closed loop (tests/guidance/test_closed_loop.cpp,
+/// 30 deg max tilt, legs of 2 to 8 m forward and forward-sideways) for what the seed's PID
+/// shows in Table III: a high-gain velocity loop that barely overshoots (1-2 cm) and still
+/// arrives. Linearised, e'' + (kp_vel + Cd/m) e' + kp_vel kp_pos e = 0 gives a damping of 0.8;
+/// a stiffer position gain overshoots once braking saturates at the tilt limit.
 struct PidParams {
-  double kp_pos_per_s = 1.6;          // 1/s, velocity command per m of position error
+  double kp_pos_per_s = 3.0;          // 1/s, velocity command per m of position error
   double max_speed_mps = 10.0;        // m/s, horizontal velocity command limit (seed: 10 m/s)
-  double kp_vel_per_s = 4.0;          // 1/s, acceleration per m/s of velocity error
+  double kp_vel_per_s = 5.0;          // 1/s, acceleration per m/s of velocity error
   double ki_vel_per_s2 = 0.5;         // 1/s^2
   double kd_vel = 0.05;               // -, acceleration per m/s^2 of velocity-error rate
   double integral_limit_mps2 = 2.0;   // m/s^2, |ki * integral| bound per axis

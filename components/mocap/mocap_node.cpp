@@ -60,6 +60,7 @@ class MocapNode {
       m.tracked(s.tracked);
       pose_pub_->publish(m);
       ++window_published_;
+      if (!s.tracked) ++window_untracked_;
     }
     count_losses();
     report(now_ns);
@@ -71,10 +72,15 @@ class MocapNode {
     const double window_s = ns_to_s(now_ns - window_start_ns_);
     if (window_s < 1.0) return;
     const double rate_hz = double(window_published_) / window_s;
+    const std::uint64_t untracked = window_untracked_;
     window_published_ = 0;
+    window_untracked_ = 0;
     window_start_ns_ = now_ns;
     if (!have_truth_) {
       ctx_.health.set(msg::HEALTH_STARTING, "waiting for sim/truth");
+    } else if (untracked > 0) {
+      ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("publishing {:.1f} Hz, {} samples untracked in the last {:.1f} s",
+                                                        rate_hz, untracked, window_s));
     } else if (rate_hz < 0.5 * p_.mocap.rate_hz) {
       ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("publishing {:.1f} Hz of {:.1f} Hz (losses: {} dropout, {} outage)",
                                                         rate_hz, p_.mocap.rate_hz, source_.stats().dropout,
@@ -92,6 +98,7 @@ class MocapNode {
   std::int64_t last_truth_ns_ = 0;
   std::int64_t window_start_ns_ = -1;
   std::uint64_t window_published_ = 0;
+  std::uint64_t window_untracked_ = 0;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
   std::unique_ptr<Publisher<msg::MocapPose>> pose_pub_;
 };

@@ -15,7 +15,10 @@ struct MocapNodeParams {
     v.group("mocap", mocap);
   }
 
-  std::string validate() const { return mocap.validate(); }
+  std::string validate() const {
+    const std::string e = mocap.validate();
+    return e.empty() ? e : "in group 'mocap': " + e;
+  }
 };
 
 }  // namespace swiftlet::mocap

@@ -1,3 +1,9 @@
 swiftlet_gtest(test_guidance
   SOURCES test_prediction.cpp test_switching.cpp test_lateral.cpp test_controller.cpp
   LIBS swiftlet_guidance)
+
+# Closed loop on the real plant, IMU and INDI (tools/sim_flight.hpp) and the transition-loss fit.
+swiftlet_gtest(test_guidance_closed_loop
+  SOURCES test_closed_loop.cpp test_transition_fit.cpp
+  LIBS swiftlet_sim_flight)
+target_compile_definitions(test_guidance_closed_loop PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_DEPLOY_DIR}")

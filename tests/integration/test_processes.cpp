@@ -157,7 +157,8 @@ TEST(Processes, PlantDropsAndCountsBadMotorCommands) {
 TEST(Processes, AttitudeDropsBadSetpointsAndFailsSafeWhenTheyStop) {
   ChildProcess plant({bin("swiftlet_plant"), "--domain", "223"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
                      temp_file("plant_fs.out"));
-  ChildProcess attitude({bin("swiftlet_attitude"), "--domain", "223", "--health-rate", "10"},
+  ChildProcess attitude({bin("swiftlet_attitude"), "--domain", "223", "--health-rate", "10", "--set",
+                         "attitude_source=truth"},
                         {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("attitude_fs.out"));
   Node node(NodeOptions{"test", 223, ""});
   auto health = node.subscriber<msg::Health>("attitude/health", "health");

@@ -1,0 +1,29 @@
+#pragma once
+#include "components/estimator/estimator_params.hpp"
+
+#include <string>
+
+namespace swiftlet::estimator {
+
+/// Parameters of the estimator process: the estimator's plus how the node feeds it.
+struct EstimatorNodeParams {
+  double loop_rate_hz = 1024.0;                      // Hz, polling loop; one estimate per new IMU sample batch
+  std::string vehicle_file = "vehicles/bebop.yaml";  // mass, drag coefficient and gravity of the path model
+  EstimatorParams estimator;
+
+  template <class V>
+  void visit(V& v) {
+    v.number("loop_rate_hz", loop_rate_hz, 50.0, 8000.0,
+             "Hz, node loop; it predicts with every new IMU sample and publishes one estimate per tick with new IMU "
+             "data (twice the IMU rate keeps the added delay under half an IMU period)");
+    v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass_kg, drag_coefficient_kgps, gravity_mps2)");
+    v.group("estimator", estimator);
+  }
+
+  std::string validate() const {
+    const std::string e = estimator.validate();
+    return e.empty() ? e : "in group 'estimator': " + e;
+  }
+};
+
+}  // namespace swiftlet::estimator

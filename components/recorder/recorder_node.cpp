@@ -1,0 +1,93 @@
+// The recorder process: subscribes every topic of the run and appends each sample, serialized,
+// to the recording. In lockstep it sees every sample (the clock releases them); in real time
+// what it missed shows as gaps in seq.
+
+#include "common/cdr.hpp"
+#include "common/component.hpp"
+#include "components/recorder/recording.hpp"
+
+#include <mutex>
+#include <sstream>
+
+namespace swiftlet::recorder {
+namespace {
+
+struct RecorderParams {
+  std::string file = "recording.sqlite";  // recording path
+  std::string health_of = "plant,mocap,estimator,guidance,attitude,recorder,launcher";  // components whose health is recorded
+  double flush_hz = 10.0;                 // Hz, how often buffered samples are written
+
+  template <class V>
+  void visit(V& v) {
+    v.text("file", file, "path of the SQLite recording (created if missing)");
+    v.text("health_of", health_of, "comma-separated component names whose <name>/health is recorded");
+    v.number("flush_hz", flush_hz, 0.5, 200.0, "Hz, buffered samples are written this often");
+  }
+};
+
+class RecorderNode {
+ public:
+  RecorderNode(ComponentContext& ctx, const RecorderParams& p) : ctx_(ctx), recording_(p.file, Recording::Mode::ReadWrite) {
+    add<msg::GroundTruth>(topics::kTruth, "sensor");
+    add<msg::ImuSample>(topics::kImu, "sensor");
+    add<msg::MocapPose>(topics::kMocapPose, "sensor");
+    add<msg::StateEstimate>(topics::kState, "sensor");
+    add<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+    add<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
+    add<msg::MotorCommand>(topics::kMotorCommand, "command");
+    add<msg::Flightplan>(topics::kFlightplan, "state");
+    std::stringstream names(p.health_of);
+    for (std::string name; std::getline(names, name, ',');) {
+      if (!name.empty()) add<msg::Health>(topics::health(name), "health");
+    }
+    ctx.executor.add_periodic("flush", p.flush_hz, [this](std::int64_t) { flush(); });
+    ctx.health.set(msg::HEALTH_OK, "recording to " + p.file);
+    ctx.log->info("recording {} topics to {}", readers_.size(), p.file);
+  }
+  ~RecorderNode() {
+    readers_.clear();
+    flush();
+    ctx_.log->info("recorded {} samples", written_);
+  }
+
+ private:
+  template <class T>
+  void add(const std::string& topic, const char* profile) {
+    recording_.add_topic(topic, TypeSupportOf<T>::name);
+    auto sub = ctx_.node.subscriber<T>(topic, profile, 0);
+    sub->on_sample([this, topic](const T& s) {
+      RawSample r{topic, s.seq(), static_cast<std::int64_t>(s.stamp_ns()), ctx_.executor.now_ns(), serialize(s)};
+      std::lock_guard lock(mutex_);
+      buffer_.push_back(std::move(r));
+    });
+    readers_.push_back(std::shared_ptr<void>(sub.release(), [](void* q) { delete static_cast<Subscriber<T>*>(q); }));
+  }
+
+  void flush() {
+    std::vector<RawSample> out;
+    {
+      std::lock_guard lock(mutex_);
+      out.swap(buffer_);
+    }
+    recording_.append(out);
+    written_ += out.size();
+  }
+
+  ComponentContext& ctx_;
+  Recording recording_;
+  std::mutex mutex_;
+  std::vector<RawSample> buffer_;
+  std::vector<std::shared_ptr<void>> readers_;
+  std::uint64_t written_ = 0;
+};
+
+}  // namespace
+}  // namespace swiftlet::recorder
+
+int main(int argc, char** argv) {
+  using namespace swiftlet;
+  return run_component<recorder::RecorderParams>(argc, argv, "recorder", "swiftlet recorder: every topic to SQLite",
+                                                 [](ComponentContext& ctx, const recorder::RecorderParams& p) {
+                                                   return std::make_unique<recorder::RecorderNode>(ctx, p);
+                                                 });
+}

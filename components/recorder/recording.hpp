@@ -1,0 +1,72 @@
+#pragma once
+// The recording of a run: one SQLite file with every sample as its serialized CDR bytes (so a
+// later replay can publish them again), plus run metadata and launcher events.
+//
+//   topics(name TEXT PRIMARY KEY, type TEXT)
+//   samples(id INTEGER PRIMARY KEY, topic TEXT, seq INTEGER, stamp_ns INTEGER, recv_ns INTEGER, data BLOB)
+//   meta(key TEXT PRIMARY KEY, value TEXT)
+//   events(id INTEGER PRIMARY KEY, t_ns INTEGER, kind TEXT, detail TEXT)
+//
+// recv_ns is the time the recorder saw the sample: sim time in lockstep, the system clock in
+// real time (so recv_ns - stamp_ns is the transport latency).
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace swiftlet::recorder {
+
+class RecordingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RawSample {
+  std::string topic;
+  std::uint64_t seq = 0;
+  std::int64_t stamp_ns = 0;
+  std::int64_t recv_ns = 0;
+  std::vector<unsigned char> data;  // CDR, as Fast DDS serializes it (encapsulation header included)
+};
+
+/// Opens (creating if needed) a recording. Not thread-safe: one owner thread.
+class Recording {
+ public:
+  enum class Mode { ReadOnly, ReadWrite };
+  Recording(const std::string& path, Mode mode);
+  ~Recording();
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+
+  void add_topic(const std::string& name, const std::string& type);
+  /// Appends samples in one transaction.
+  void append(const std::vector<RawSample>& samples);
+  void set_meta(const std::string& key, const std::string& value);
+  void add_event(std::int64_t t_ns, const std::string& kind, const std::string& detail);
+
+  std::map<std::string, std::string> topics() const;  // name -> type
+  std::map<std::string, std::string> meta() const;
+  struct Event {
+    std::int64_t t_ns;
+    std::string kind;
+    std::string detail;
+  };
+  std::vector<Event> events() const;
+  /// Calls f for every sample of topic, in recording order.
+  void for_each(const std::string& topic, const std::function<void(const RawSample&)>& f) const;
+  std::uint64_t count(const std::string& topic) const;
+  const std::string& path() const { return path_; }
+
+ private:
+  void exec(const char* sql) const;
+  std::string path_;
+  sqlite3* db_ = nullptr;
+};
+
+}  // namespace swiftlet::recorder

@@ -1,0 +1,5 @@
+# Guidance for the seed's indoor flights (Cyberzoo): the original onboard code flew at 25 to 35
+# deg saturation angles; 30 deg here.
+guidance:
+  vehicle:
+    max_tilt_deg: 30

@@ -1,0 +1,3 @@
+swiftlet_gtest(test_estimator
+  SOURCES test_flight.cpp test_rejection.cpp test_outage.cpp test_complementary.cpp
+  LIBS swiftlet_estimator swiftlet_mocap swiftlet_attitude swiftlet_sim swiftlet_params)

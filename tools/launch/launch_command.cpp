@@ -1,0 +1,25 @@
+#include "tools/launch/launch_command.hpp"
+
+#include "tools/launch/launcher.hpp"
+
+namespace swiftlet::launch {
+
+void add_launch_command(CLI::App& app) {
+  auto o = std::make_shared<LaunchOptions>();
+  auto* cmd = app.add_subcommand("launch", "run a scenario: start its processes, fly, record, report");
+  cmd->add_option("scenario", o->scenario, "scenario file (deploy/scenarios/NAME.yaml)")->required();
+  auto* lockstep = cmd->add_flag_callback("--lockstep", [o] { o->mode = "lockstep"; }, "deterministic lockstep clock");
+  cmd->add_flag_callback("--realtime", [o] { o->mode = "realtime"; }, "real time")->excludes(lockstep);
+  cmd->add_option("--out", o->out_dir, "run directory (default: runs/<scenario>-<controller>-<time>)");
+  cmd->add_option("--controller", o->controller, "guidance controller")
+      ->check(CLI::IsMember({"bangbang", "bangbang-comp", "pid"}));
+  cmd->add_option_function<std::uint64_t>("--seed", [o](std::uint64_t s) { o->seed = s; }, "random seed");
+  cmd->add_option("--set", o->set, "component.key=value parameter override (repeatable)");
+  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
+  cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")
+      ->check(CLI::Range(0.1, 3600.0));
+  cmd->callback([o] { throw CLI::RuntimeError(run_launch(*o)); });
+}
+
+}  // namespace swiftlet::launch

@@ -1,0 +1,470 @@
+#include "tools/launch/launcher.hpp"
+
+#include "common/dds_node.hpp"
+#include "common/eigen_msg.hpp"
+#include "common/lockstep.hpp"
+#include "common/params.hpp"
+#include "common/paths.hpp"
+#include "common/process.hpp"
+#include "common/signals.hpp"
+#include "common/time.hpp"
+#include "components/guidance/flightplan_file.hpp"
+#include "components/recorder/recording.hpp"
+#include "tools/report/report.hpp"
+#include "tools/self_path.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+namespace swiftlet::launch {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string timestamp() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%d-%H%M%S", std::localtime(&t));
+  return buf;
+}
+
+msg::Flightplan to_msg(const guidance::Flightplan& plan) {
+  msg::Flightplan m;
+  m.plan_id(plan.id);
+  m.laps(plan.laps);
+  m.loop_start(plan.loop_start);
+  for (const auto& w : plan.waypoints) {
+    msg::Waypoint x;
+    x.p_W(to_array(w.p_W));
+    x.speed_mps(w.speed_mps);
+    x.acceptance_radius_m(w.acceptance_radius_m);
+    x.heading_rad(w.heading_rad);
+    x.controller(w.controller);
+    m.waypoints().push_back(x);
+  }
+  return m;
+}
+
+struct Child {
+  const ComponentSpec* spec = nullptr;
+  std::unique_ptr<ChildProcess> proc;
+  bool stopping = false;      // the launcher ended it on purpose
+  int restarts = 0;
+};
+
+class Launcher {
+ public:
+  Launcher(Scenario scenario, LaunchOptions options) : s_(std::move(scenario)), o_(std::move(options)) {}
+
+  int run();
+
+ private:
+  std::vector<std::string> argv_for(const ComponentSpec& c) const;
+  void start(const ComponentSpec& c);
+  void event(const std::string& kind, const std::string& detail);
+  void end(const std::string& outcome, const std::string& detail);
+  void watch_children();
+  void tick(std::int64_t now_ns);
+  void apply_fault(const Fault& f);
+  int finish();
+
+  Scenario s_;
+  LaunchOptions o_;
+  bool lockstep_ = true;
+  int domain_ = 0;
+  std::string out_, logs_;
+  guidance::Flightplan plan_;
+  std::map<std::string, std::vector<std::string>> cli_sets_;
+
+  std::mutex mutex_;  // children_, events_, outcome_
+  std::vector<Child> children_;
+  std::vector<recorder::Recording::Event> events_;
+  std::string outcome_, outcome_detail_;
+
+  Executor* executor_ = nullptr;
+  LockstepFollower* follower_ = nullptr;
+  std::atomic<bool> finished_{false};
+  std::int64_t t_start_ns_ = -1;
+  std::int64_t done_at_ns_ = -1;
+  std::size_t next_fault_ = 0;
+  std::vector<std::pair<std::int64_t, const ComponentSpec*>> pending_restarts_;
+  std::unique_ptr<Subscriber<msg::GuidanceStatus>> status_sub_;
+  std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
+  std::unique_ptr<Publisher<msg::Flightplan>> plan_pub_;
+  std::chrono::steady_clock::time_point wall_start_;
+  std::chrono::steady_clock::time_point last_progress_;
+};
+
+std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
+  std::vector<std::string> a = {tools::sibling_executable("swiftlet_" + c.executable), "--name", c.name, "--domain",
+                                std::to_string(domain_), "--log-dir", logs_};
+  if (!c.params.empty()) {
+    a.push_back("--params");
+    a.push_back(resolve_deploy_path(c.params));
+  }
+  auto set = [&](const std::string& kv) {
+    a.push_back("--set");
+    a.push_back(kv);
+  };
+  for (const auto& kv : c.set) set(kv);
+  const std::string seed = std::to_string(s_.seed);
+  if (c.executable == "plant") {
+    set("vehicle_file=" + resolve_deploy_path(s_.vehicle));
+    set("imu.seed=" + seed);
+  } else if (c.executable == "mocap") {
+    set("mocap.seed=" + seed);
+  } else if (c.executable == "guidance") {
+    const bool explicit_controller =
+        std::any_of(c.set.begin(), c.set.end(), [](const std::string& kv) { return kv.rfind("guidance.controller=", 0) == 0; });
+    if (!explicit_controller || !o_.controller.empty()) set("guidance.controller=" + s_.controller);
+  } else if (c.executable == "recorder") {
+    set("file=" + out_ + "/recording.sqlite");
+    std::string names = "launcher";
+    for (const auto& other : s_.components) names += "," + other.name;
+    set("health_of=" + names);
+  }
+  if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
+    for (const auto& kv : it->second) set(kv);
+  }
+  if (lockstep_) {
+    if (c.executable == "plant") {
+      int followers = 1;  // the launcher
+      for (const auto& other : s_.components) followers += other.executable != "plant" && other.start ? 1 : 0;
+      a.insert(a.end(), {"--lockstep-master", std::to_string(followers)});
+    } else {
+      a.push_back("--lockstep");
+    }
+    a.insert(a.end(), {"--lockstep-timeout", std::to_string(o_.lockstep_timeout_s)});
+  }
+  return a;
+}
+
+void Launcher::event(const std::string& kind, const std::string& detail) {
+  const std::int64_t t = executor_ && t_start_ns_ >= 0 ? executor_->now_ns() - t_start_ns_ : 0;
+  std::lock_guard lock(mutex_);
+  events_.push_back({t, kind, detail});
+  if (!o_.quiet) std::cerr << "\rlaunch: " << kind << ": " << detail << "\033[K\n";
+}
+
+void Launcher::start(const ComponentSpec& c) {
+  auto proc = std::make_unique<ChildProcess>(argv_for(c), std::map<std::string, std::string>{},
+                                             logs_ + "/" + c.name + ".out");
+  std::lock_guard lock(mutex_);
+  for (auto& ch : children_) {
+    if (ch.spec == &c) {
+      ch.proc = std::move(proc);
+      ch.stopping = false;
+      return;
+    }
+  }
+  children_.push_back(Child{&c, std::move(proc), false, 0});
+}
+
+void Launcher::end(const std::string& outcome, const std::string& detail) {
+  {
+    std::lock_guard lock(mutex_);
+    if (!outcome_.empty()) return;
+    outcome_ = outcome;
+    outcome_detail_ = detail;
+  }
+  event("end", outcome + (detail.empty() ? "" : ": " + detail));
+  if (follower_) {
+    follower_->request_stop();  // the master stops after this tick
+  }
+  if (executor_) executor_->stop();
+}
+
+void Launcher::watch_children() {
+  while (!finished_.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::vector<std::string> failed;
+    std::vector<const ComponentSpec*> restart;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto& ch : children_) {
+        if (!ch.proc || ch.stopping) continue;
+        if (auto st = ch.proc->poll()) {
+          const std::string what = ch.spec->name + " exited unexpectedly (" + st->describe() + "); see logs/" +
+                                   ch.spec->name + ".out";
+          ch.proc.reset();
+          if (ch.spec->restart == "on-failure" && !lockstep_ && ch.restarts < 5) {
+            ++ch.restarts;
+            restart.push_back(ch.spec);
+            events_.push_back({0, "component-exit", what + "; restarting"});
+          } else if (lockstep_ && ch.spec->executable == "plant" && st->exited && st->code == 0) {
+            // The clock master ends a lockstep run when asked to; nothing failed.
+          } else {
+            failed.push_back(what);
+          }
+        }
+      }
+    }
+    for (const auto* c : restart) start(*c);
+    if (!failed.empty()) end("aborted", failed.front());
+  }
+}
+
+void Launcher::apply_fault(const Fault& f) {
+  const ComponentSpec* c = s_.find(f.component);
+  if (f.kind == "start") {
+    event("fault", "start " + f.component);
+    start(*c);
+    return;
+  }
+  std::lock_guard lock(mutex_);
+  for (auto& ch : children_) {
+    if (ch.spec != c || !ch.proc) continue;
+    ch.stopping = true;
+    if (f.kind == "kill") {
+      ch.proc->kill_now();
+    } else {
+      ch.proc->terminate();
+    }
+    ch.proc.reset();
+  }
+  events_.push_back({executor_->now_ns() - t_start_ns_, "fault", f.kind + " " + f.component});
+  if (f.kind == "restart") {
+    pending_restarts_.push_back({executor_->now_ns(), c});
+  } else if (f.kind == "kill" && f.restart_after_s >= 0) {
+    pending_restarts_.push_back({executor_->now_ns() + s_to_ns(f.restart_after_s), c});
+  }
+}
+
+void Launcher::tick(std::int64_t now_ns) {
+  if (t_start_ns_ < 0) {
+    t_start_ns_ = now_ns;
+    msg::Flightplan m = to_msg(plan_);
+    m.stamp_ns(static_cast<std::uint64_t>(now_ns));
+    plan_pub_->publish(m);
+    event("flightplan", s_.flightplan + " (" + std::to_string(plan_.waypoints.size()) + " waypoints, " +
+                            std::to_string(plan_.laps) + " laps)");
+  }
+  const double t = ns_to_s(now_ns - t_start_ns_);
+  while (next_fault_ < s_.faults.size() && t >= s_.faults[next_fault_].at_s) apply_fault(s_.faults[next_fault_++]);
+  for (auto it = pending_restarts_.begin(); it != pending_restarts_.end();) {
+    if (now_ns >= it->first) {
+      event("restart", it->second->name);
+      start(*it->second);
+      it = pending_restarts_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+
+  if (const auto truth = truth_sub_->latest()) {
+    const auto& p = truth->p_WB();
+    for (int i = 0; i < 3; ++i) {
+      if (p[static_cast<std::size_t>(i)] < s_.arena_min[i] || p[static_cast<std::size_t>(i)] > s_.arena_max[i]) {
+        end("crashed", "left the arena at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+                           std::to_string(p[2]) + ") m");
+        return;
+      }
+    }
+    if (std::isfinite(truth->touchdown_speed_mps()) && truth->touchdown_speed_mps() > s_.crash_speed_mps) {
+      end("crashed", "hit the ground at " + std::to_string(truth->touchdown_speed_mps()) + " m/s");
+      return;
+    }
+  }
+  const auto status = status_sub_->latest();
+  if (status && status->plan_id() == plan_.id && status->flightplan_done() && done_at_ns_ < 0) {
+    done_at_ns_ = now_ns;
+    event("flightplan-done", "after " + std::to_string(t) + " s");
+  }
+  if (done_at_ns_ >= 0 && ns_to_s(now_ns - done_at_ns_) >= s_.settle_s) {
+    end("completed", "");
+    return;
+  }
+  if (t >= s_.timeout_s) {
+    end("timeout", "the flightplan was not done after " + std::to_string(s_.timeout_s) + " s");
+    return;
+  }
+  const auto wall = std::chrono::steady_clock::now();
+  if (!o_.quiet && wall - last_progress_ > std::chrono::milliseconds(500)) {
+    last_progress_ = wall;
+    const double wall_s = std::chrono::duration<double>(wall - wall_start_).count();
+    char line[200];
+    std::snprintf(line, sizeof line, "\rlaunch: t %6.2f s  %5.1fx real time  waypoint %u/%zu  lap %u/%u  %s\033[K", t,
+                  lockstep_ && wall_s > 0 ? t / wall_s : 1.0, status ? status->waypoint_index() + 1 : 0,
+                  plan_.waypoints.size(), status ? status->lap() + 1 : 0, plan_.laps,
+                  status ? status->reason().c_str() : "waiting for guidance");
+    std::cerr << line << std::flush;
+  }
+}
+
+int Launcher::run() {
+  lockstep_ = (o_.mode.empty() ? s_.mode : o_.mode) == "lockstep";
+  if (!o_.controller.empty()) s_.controller = o_.controller;
+  if (o_.seed) s_.seed = *o_.seed;
+  for (const auto& kv : o_.set) {
+    const auto dot = kv.find('.');
+    const auto eq = kv.find('=');
+    if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
+      throw params::ParamError("--set '" + kv + "' is not of the form component.key=value");
+    }
+    const std::string comp = kv.substr(0, dot);
+    if (!s_.find(comp)) throw params::ParamError("--set '" + kv + "': the scenario has no component '" + comp + "'");
+    cli_sets_[comp].push_back(kv.substr(dot + 1));
+  }
+  if (lockstep_) {
+    for (const auto& f : s_.faults) {
+      if (f.kind != "kill" && f.kind != "stop") continue;
+      throw params::ParamError(s_.path + ": a " + f.kind + " fault stops a lockstep participant, which stalls the clock; run it with --realtime");
+    }
+    for (const auto& c : s_.components) {
+      if (!c.start) throw params::ParamError(s_.path + ": components." + c.name + ": start: false needs --realtime (lockstep participants are fixed at start)");
+    }
+  }
+  if (!s_.find("recorder")) {
+    s_.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never"});
+  }
+  plan_ = guidance::load_flightplan(resolve_deploy_path(s_.flightplan));
+  domain_ = o_.domain >= 0 ? o_.domain : domain_from_env(1 + static_cast<int>(getpid() % 230));
+  out_ = o_.out_dir.empty() ? deploy_dir() + "/../runs/" + s_.name + "-" + s_.controller + "-" + timestamp() : o_.out_dir;
+  out_ = fs::absolute(out_).lexically_normal().string();
+  logs_ = out_ + "/logs";
+  fs::create_directories(logs_);
+  fs::remove(out_ + "/recording.sqlite");
+  fs::remove(out_ + "/recording.sqlite-wal");
+  fs::remove(out_ + "/recording.sqlite-shm");
+  fs::copy_file(s_.path, out_ + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  if (!o_.quiet) {
+    std::cerr << "launch: " << s_.name << " (" << (lockstep_ ? "lockstep" : "real time") << ", " << s_.controller
+              << ", seed " << s_.seed << ") on DDS domain " << domain_ << " -> " << out_ << "\n";
+  }
+
+  std::unique_ptr<Executor> executor;
+  std::mutex signal_mutex;
+  ShutdownSignals signals([&](int) {
+    std::lock_guard lock(signal_mutex);
+    end("interrupted", "SIGINT/SIGTERM to the launcher");
+  });
+  {
+    Node node(NodeOptions{"launcher", domain_, ""});
+    if (lockstep_) {
+      LockstepOptions lo;
+      lo.timeout = std::chrono::nanoseconds(s_to_ns(o_.lockstep_timeout_s));
+      auto f = std::make_unique<LockstepFollower>(node, lo);
+      follower_ = f.get();
+      executor = std::move(f);
+    } else {
+      executor = std::make_unique<RealTimeExecutor>();
+    }
+    node.set_gated(lockstep_);
+    status_sub_ = node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor", 0);
+    truth_sub_ = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor", 0);
+    plan_pub_ = node.publisher<msg::Flightplan>(topics::kFlightplan, "state");
+    std::vector<std::unique_ptr<Subscriber<msg::Health>>> health;
+    for (const auto& c : s_.components) {
+      if (c.start) health.push_back(node.subscriber<msg::Health>(topics::health(c.name), "health", 0));
+    }
+    {
+      std::lock_guard lock(signal_mutex);
+      executor_ = executor.get();
+    }
+    wall_start_ = std::chrono::steady_clock::now();
+    for (const auto& c : s_.components) {
+      if (c.start) start(c);
+    }
+    std::thread watchdog([this] { watch_children(); });
+    bool discovered = lockstep_;  // the clock master waits for every follower itself
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (!discovered && outcome_.empty() && std::chrono::steady_clock::now() < deadline) {
+      discovered = std::all_of(health.begin(), health.end(), [](const auto& h) { return h->received() > 0; });
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!discovered && outcome_.empty()) end("aborted", "not every component published its health within 30 s");
+    if (outcome_.empty()) {
+      executor->add_periodic("launcher", 50.0, [this](std::int64_t t) { tick(t); });
+      try {
+        executor->spin();
+      } catch (const std::exception& e) {
+        end("aborted", e.what());
+      }
+    }
+    if (!o_.quiet) std::cerr << "\n";
+    {
+      std::lock_guard lock(mutex_);
+      for (auto& ch : children_) ch.stopping = true;
+    }
+    finished_.store(true);
+    watchdog.join();
+    {
+      std::lock_guard lock(signal_mutex);
+      executor_ = nullptr;
+    }
+    status_sub_.reset();
+    truth_sub_.reset();
+    plan_pub_.reset();
+    health.clear();
+  }
+  // Every process gets SIGTERM at once, so none waits on another's clock; stragglers get SIGKILL.
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& ch : children_) {
+      if (ch.proc && !ch.proc->poll()) ::kill(ch.proc->pid(), SIGTERM);
+    }
+    for (auto& ch : children_) {
+      if (!ch.proc) continue;
+      const ExitStatus st = ch.proc->terminate(std::chrono::milliseconds(3000));
+      if (!(st.exited && st.code == 0)) {
+        events_.push_back({0, "component-exit", ch.spec->name + " ended with " + st.describe()});
+      }
+      ch.proc.reset();
+    }
+  }
+  return finish();
+}
+
+int Launcher::finish() {
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const std::string db = out_ + "/recording.sqlite";
+  if (!fs::exists(db)) {
+    std::cerr << "launch: no recording was written (" << db << "): " << outcome_ << " " << outcome_detail_ << "\n";
+    std::ofstream(out_ + "/metrics.json") << nlohmann::json{{"outcome", outcome_.empty() ? "aborted" : outcome_},
+                                                              {"outcome_detail", outcome_detail_}}
+                                                 .dump(2)
+                                          << "\n";
+    return 1;
+  }
+  {
+    recorder::Recording rec(db, recorder::Recording::Mode::ReadWrite);
+    rec.set_meta("scenario", s_.name);
+    rec.set_meta("mode", lockstep_ ? "lockstep" : "realtime");
+    rec.set_meta("controller", s_.controller);
+    rec.set_meta("seed", std::to_string(s_.seed));
+    rec.set_meta("outcome", outcome_.empty() ? "aborted" : outcome_);
+    rec.set_meta("outcome_detail", outcome_detail_);
+    rec.set_meta("wall_time_s", std::to_string(wall_s));
+    rec.set_meta("flightplan", s_.flightplan);
+    for (const auto& e : events_) rec.add_event(e.t_ns, e.kind, e.detail);
+  }
+  return report::finish_run(out_, s_, o_.quiet);
+}
+
+}  // namespace
+
+int run_launch(const LaunchOptions& options) {
+  try {
+    Scenario s = load_scenario(resolve_deploy_path(options.scenario));
+    return Launcher(std::move(s), options).run();
+  } catch (const params::ParamError& e) {
+    std::cerr << "launch: " << e.what() << "\n";
+    return params::kParamErrorExitCode;
+  } catch (const std::exception& e) {
+    std::cerr << "launch: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace swiftlet::launch

@@ -1,0 +1,26 @@
+#pragma once
+#include "tools/launch/scenario.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace swiftlet::launch {
+
+struct LaunchOptions {
+  std::string scenario;
+  std::string mode;                      // "", lockstep or realtime: overrides the scenario
+  std::string out_dir;                   // empty: runs/<scenario>-<controller>-<time>
+  std::string controller;                // overrides the scenario
+  std::optional<std::uint64_t> seed;     // overrides the scenario
+  std::vector<std::string> set;          // component.key=value
+  int domain = -1;                       // -1: SWIFTLET_DOMAIN, else one derived from the pid
+  bool quiet = false;                    // no progress line
+  double lockstep_timeout_s = 10.0;      // s of wall time a lockstep tick may take before it is an error
+};
+
+/// Runs a scenario end to end and returns the exit code: 0 when it completed and every
+/// expectation held; 1 when not; 2 for a bad scenario or option.
+int run_launch(const LaunchOptions& options);
+
+}  // namespace swiftlet::launch

@@ -1,0 +1,182 @@
+#include "tools/launch/scenario.hpp"
+
+#include "common/params.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+namespace swiftlet::launch {
+
+namespace {
+
+using params::ParamError;
+
+void only_keys(const YAML::Node& n, const std::vector<std::string>& keys, const std::string& where) {
+  if (!n.IsMap()) throw ParamError(where + " must be a map");
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
+      std::string list;
+      for (const auto& s : keys) list += (list.empty() ? "" : ", ") + s;
+      throw ParamError(where + ": unknown key '" + k + "'; known keys: " + list);
+    }
+  }
+}
+
+template <class T>
+T get(const YAML::Node& n, const std::string& key, const std::string& where, const std::string& what, T fallback) {
+  const YAML::Node v = n[key];
+  if (!v.IsDefined() || v.IsNull()) return fallback;
+  try {
+    return v.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ParamError(where + ": key '" + key + "' must be " + what);
+  }
+}
+
+std::string choice(const YAML::Node& n, const std::string& key, const std::string& where,
+                   const std::vector<std::string>& allowed, const std::string& fallback) {
+  const std::string v = get<std::string>(n, key, where, "text", fallback);
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string list;
+    for (const auto& s : allowed) list += (list.empty() ? "" : ", ") + s;
+    throw ParamError(where + ": key '" + key + "': value '" + v + "' is not allowed; allowed: " + list);
+  }
+  return v;
+}
+
+double number(const YAML::Node& n, const std::string& key, const std::string& where, double min, double max, double fallback) {
+  const double v = get<double>(n, key, where, "a number", fallback);
+  if (!(v >= min && v <= max)) {
+    throw ParamError(where + ": key '" + key + "': value " + std::to_string(v) + " is out of range; allowed: [" +
+                     std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return v;
+}
+
+std::vector<std::string> overrides(const YAML::Node& n, const std::string& where) {
+  std::vector<std::string> out;
+  const YAML::Node s = n["set"];
+  if (!s.IsDefined() || s.IsNull()) return out;
+  if (!s.IsMap()) throw ParamError(where + ": key 'set' must be a map of parameter keys to values");
+  for (const auto& kv : s) {
+    YAML::Emitter e;
+    e << YAML::Flow << kv.second;
+    out.push_back(kv.first.as<std::string>() + "=" + e.c_str());
+  }
+  return out;
+}
+
+}  // namespace
+
+const ComponentSpec* Scenario::find(const std::string& component) const {
+  for (const auto& c : components) {
+    if (c.name == component) return &c;
+  }
+  return nullptr;
+}
+
+Scenario load_scenario(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ParamError(path + ": cannot open the scenario file");
+  } catch (const YAML::Exception& e) {
+    throw ParamError(path + ": not valid YAML: " + e.what());
+  }
+  only_keys(root,
+            {"description", "vehicle", "mode", "seed", "controller", "flightplan", "timeout_s", "settle_s",
+             "crash_speed_mps", "arena", "components", "faults", "expect"},
+            path);
+  Scenario s;
+  s.path = path;
+  s.name = std::filesystem::path(path).stem().string();
+  s.description = get<std::string>(root, "description", path, "text", "");
+  s.vehicle = get<std::string>(root, "vehicle", path, "a file path", s.vehicle);
+  s.mode = choice(root, "mode", path, {"lockstep", "realtime"}, s.mode);
+  s.seed = get<std::uint64_t>(root, "seed", path, "a non-negative integer", s.seed);
+  s.controller = choice(root, "controller", path, {"bangbang", "bangbang-comp", "pid"}, s.controller);
+  s.flightplan = get<std::string>(root, "flightplan", path, "a file path", "");
+  if (s.flightplan.empty()) throw ParamError(path + ": key 'flightplan' is required (a file in deploy/flightplans/)");
+  s.timeout_s = number(root, "timeout_s", path, 0.1, 86400.0, s.timeout_s);
+  s.settle_s = number(root, "settle_s", path, 0.0, 600.0, s.settle_s);
+  s.crash_speed_mps = number(root, "crash_speed_mps", path, 0.1, 100.0, s.crash_speed_mps);
+  if (const YAML::Node a = root["arena"]; a.IsDefined()) {
+    only_keys(a, {"min", "max"}, path + ": arena");
+    for (const char* key : {"min", "max"}) {
+      const YAML::Node v = a[key];
+      if (!v.IsSequence() || v.size() != 3) throw ParamError(path + ": arena." + key + " must be [north, east, down] in m");
+      for (std::size_t i = 0; i < 3; ++i) (std::string(key) == "min" ? s.arena_min : s.arena_max)[i] = v[i].as<double>();
+    }
+  }
+
+  const YAML::Node comps = root["components"];
+  if (!comps.IsMap() || comps.size() == 0) {
+    throw ParamError(path + ": key 'components' must be a map of instance names to {executable, params, set, start, restart}");
+  }
+  std::set<std::string> names;
+  for (const auto& kv : comps) {
+    ComponentSpec c;
+    c.name = kv.first.as<std::string>();
+    const std::string where = path + ": components." + c.name;
+    const YAML::Node n = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
+    only_keys(n, {"executable", "params", "set", "start", "restart"}, where);
+    c.executable = choice(n, "executable", where, {"plant", "mocap", "estimator", "guidance", "attitude", "recorder"},
+                          c.name);
+    c.params = get<std::string>(n, "params", where, "a file path", "");
+    c.set = overrides(n, where);
+    c.start = get<bool>(n, "start", where, "true or false", true);
+    c.restart = choice(n, "restart", where, {"never", "on-failure"}, "never");
+    names.insert(c.name);
+    s.components.push_back(c);
+  }
+  if (std::count_if(s.components.begin(), s.components.end(), [](const auto& c) { return c.executable == "plant"; }) != 1) {
+    throw ParamError(path + ": components: exactly one component must be the plant (executable: plant)");
+  }
+
+  if (const YAML::Node faults = root["faults"]; faults.IsDefined()) {
+    if (!faults.IsSequence()) throw ParamError(path + ": key 'faults' must be a list");
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      const std::string where = path + ": faults[" + std::to_string(i) + "]";
+      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "restart_after_s"}, where);
+      Fault f;
+      f.at_s = number(faults[i], "at_s", where, 0.0, 86400.0, 0.0);
+      for (const char* kind : {"kill", "stop", "start", "restart"}) {
+        if (faults[i][kind]) {
+          if (!f.kind.empty()) throw ParamError(where + ": one of kill, stop, start, restart per fault");
+          f.kind = kind;
+          f.component = faults[i][kind].as<std::string>();
+        }
+      }
+      if (f.kind.empty()) throw ParamError(where + ": needs one of kill, stop, start, restart: COMPONENT");
+      if (!names.count(f.component)) throw ParamError(where + ": no component named '" + f.component + "'");
+      f.restart_after_s = number(faults[i], "restart_after_s", where, 0.0, 86400.0, -1.0);
+      s.faults.push_back(f);
+    }
+  }
+
+  if (const YAML::Node expect = root["expect"]; expect.IsDefined()) {
+    if (!expect.IsMap()) throw ParamError(path + ": key 'expect' must be a map of metric paths to {min, max} or a value");
+    for (const auto& kv : expect) {
+      Expectation e;
+      e.metric = kv.first.as<std::string>();
+      const std::string where = path + ": expect." + e.metric;
+      if (kv.second.IsScalar()) {
+        e.equals = kv.second.as<std::string>();
+      } else {
+        only_keys(kv.second, {"min", "max"}, where);
+        if (kv.second["min"]) e.min = get<double>(kv.second, "min", where, "a number", 0.0);
+        if (kv.second["max"]) e.max = get<double>(kv.second, "max", where, "a number", 0.0);
+        if (!e.min && !e.max) throw ParamError(where + ": needs min, max or both");
+      }
+      s.expect.push_back(e);
+    }
+  }
+  return s;
+}
+
+}  // namespace swiftlet::launch

@@ -1,0 +1,59 @@
+#pragma once
+// A scenario: which processes to start with which parameters, the flightplan, the mode, when
+// the run ends, the faults to inject and what the run is expected to show.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace swiftlet::launch {
+
+struct ComponentSpec {
+  std::string name;                    // instance name (participant, log, <name>/health)
+  std::string executable;              // swiftlet_<executable> in build/bin; default: the name
+  std::string params;                  // parameter file (resolved like every deploy path); empty: defaults
+  std::vector<std::string> set;        // key=value overrides, in order
+  bool start = true;                   // false: started only by a `start` fault
+  std::string restart = "never";       // never | on-failure
+};
+
+struct Fault {
+  double at_s = 0.0;                   // s of sim time (lockstep) or wall time since the flight began (real time)
+  std::string kind;                    // kill | stop | start | restart
+  std::string component;
+  double restart_after_s = -1.0;       // kill: start it again after this long; < 0: never
+};
+
+struct Expectation {
+  std::string metric;                  // path into metrics.json: "outcome", "legs[1].overshoot_m", "laps.count"
+  std::optional<double> min;
+  std::optional<double> max;
+  std::optional<std::string> equals;   // for text metrics such as outcome
+};
+
+struct Scenario {
+  std::string path;
+  std::string name;                    // file stem
+  std::string description;
+  std::string vehicle = "vehicles/bebop.yaml";
+  std::string mode = "lockstep";       // lockstep | realtime
+  std::uint64_t seed = 1;
+  std::string controller = "bangbang"; // bangbang | bangbang-comp | pid
+  std::string flightplan;              // flightplan file
+  double timeout_s = 30.0;             // s, the run ends as "timeout" after this
+  double settle_s = 1.0;               // s, recorded after the flightplan is done
+  double crash_speed_mps = 3.0;        // m/s, a ground contact faster than this is a crash
+  double arena_min[3] = {-50, -50, -30};  // m, NED box the vehicle must stay in
+  double arena_max[3] = {50, 50, 0.5};
+  std::vector<ComponentSpec> components;
+  std::vector<Fault> faults;
+  std::vector<Expectation> expect;
+
+  const ComponentSpec* find(const std::string& component) const;
+};
+
+/// Reads and validates a scenario; throws params::ParamError naming the file, the key and what
+/// is allowed. Relative paths inside are resolved like every deploy path.
+Scenario load_scenario(const std::string& path);
+
+}  // namespace swiftlet::launch

@@ -1,0 +1,7 @@
+#include "tools/report/report.hpp"
+
+namespace swiftlet::report {
+
+void build_report(const std::string&, const nlohmann::json&) {}
+
+}  // namespace swiftlet::report

@@ -1,0 +1,72 @@
+#include "tools/report/report.hpp"
+
+#include "components/recorder/recording.hpp"
+#include "tools/report/metrics.hpp"
+#include "tools/report/run_data.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+namespace swiftlet::report {
+
+using nlohmann::json;
+
+std::vector<ExpectationResult> check_expectations(const launch::Scenario& s, const json& metrics) {
+  std::vector<ExpectationResult> out;
+  for (const auto& e : s.expect) {
+    ExpectationResult r;
+    r.metric = e.metric;
+    const json v = metric_at(metrics, e.metric);
+    r.got = v.is_null() ? "null" : v.is_string() ? v.get<std::string>() : v.dump();
+    if (e.equals) {
+      r.wanted = "= " + *e.equals;
+      r.held = r.got == *e.equals;
+    } else {
+      r.wanted = (e.min ? ">= " + json(*e.min).dump() : std::string()) + (e.min && e.max ? " and " : "") +
+                 (e.max ? "<= " + json(*e.max).dump() : std::string());
+      r.held = v.is_number() && (!e.min || v.get<double>() >= *e.min) && (!e.max || v.get<double>() <= *e.max);
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet) {
+  recorder::Recording rec(run_dir + "/recording.sqlite", recorder::Recording::Mode::ReadOnly);
+  std::uint64_t undecodable = 0;
+  const RunData run = load_run(rec, &undecodable);
+  json metrics = compute_metrics(run);
+  metrics["undecodable_samples"] = undecodable;
+  const auto results = check_expectations(s, metrics);
+  json expectations = json::array();
+  bool all_held = true;
+  for (const auto& r : results) {
+    expectations.push_back({{"metric", r.metric}, {"wanted", r.wanted}, {"got", r.got}, {"held", r.held}});
+    all_held = all_held && r.held;
+  }
+  metrics["expectations"] = expectations;
+  if (metrics["outcome"] == "completed" && !all_held) metrics["outcome"] = "failed-expectation";
+  std::ofstream(run_dir + "/metrics.json") << metrics.dump(2) << "\n";
+  build_report(run_dir, metrics);
+
+  const std::string outcome = metrics["outcome"];
+  if (!quiet || outcome != "completed") {
+    std::cerr << "launch: " << outcome;
+    if (!metrics["outcome_detail"].get<std::string>().empty()) std::cerr << " (" << metrics["outcome_detail"].get<std::string>() << ")";
+    std::cerr << ", sim " << metrics["sim_time_s"].get<double>() << " s in " << metrics["wall_time_s"].get<double>()
+              << " s wall\n";
+    for (const auto& leg : metrics["legs"]) {
+      std::cerr << "  leg " << leg["from"].dump() << " -> " << leg["to"].dump() << ": arrival "
+                << leg["time_of_arrival_s"].dump() << " s, overshoot " << leg["overshoot_m"].dump() << " m, velocity error "
+                << leg["velocity_error_mps"].dump() << " m/s\n";
+    }
+    for (const auto& r : results) {
+      std::cerr << "  expect " << r.metric << " " << r.wanted << ": got " << r.got << (r.held ? "  ok" : "  FAILED") << "\n";
+    }
+    std::cerr << "launch: run directory " << run_dir << "\n";
+  }
+  return outcome == "completed" ? 0 : 1;
+}
+
+}  // namespace swiftlet::report

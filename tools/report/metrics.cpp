@@ -1,0 +1,230 @@
+#include "tools/report/metrics.hpp"
+
+#include "common/eigen_msg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace swiftlet::report {
+
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json percentiles(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * double(v.size()))) - 1)]; };
+  return json{{"p50", at(0.5)}, {"p99", at(0.99)}, {"max", v.back()}};
+}
+
+struct LegKey {
+  std::uint32_t lap;
+  std::uint32_t index;
+};
+
+// First status time at which guidance flew each (lap, waypoint) of the plan.
+std::vector<std::pair<LegKey, std::int64_t>> leg_starts(const RunData& run, std::uint32_t plan_id) {
+  std::vector<std::pair<LegKey, std::int64_t>> out;
+  for (const auto& s : run.status) {
+    if (s.msg.plan_id() != plan_id) continue;
+    const LegKey k{s.msg.lap(), s.msg.waypoint_index()};
+    if (out.empty() || out.back().first.lap != k.lap || out.back().first.index != k.index) out.push_back({k, s.stamp_ns});
+  }
+  return out;
+}
+
+std::optional<std::int64_t> done_time(const RunData& run, std::uint32_t plan_id) {
+  for (const auto& s : run.status) {
+    if (s.msg.plan_id() == plan_id && s.msg.flightplan_done()) return s.stamp_ns;
+  }
+  return std::nullopt;
+}
+
+json topic_metrics(const RunData& run) {
+  json topics = json::object();
+  for (const auto& [topic, samples] : run.samples) {
+    json t;
+    t["count"] = samples.size();
+    std::uint64_t lost = 0;
+    std::vector<double> latency_us;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      if (i > 0 && samples[i].seq > samples[i - 1].seq + 1) lost += samples[i].seq - samples[i - 1].seq - 1;
+      latency_us.push_back(double(samples[i].recv_ns - samples[i].stamp_ns) * 1e-3);
+    }
+    double rate = 0.0;
+    if (samples.size() > 1) {
+      const double span_s = double(samples.back().stamp_ns - samples.front().stamp_ns) * 1e-9;
+      rate = span_s > 0.0 ? double(samples.size() - 1) / span_s : 0.0;
+    }
+    t["rate_hz"] = rate;
+    t["lost"] = lost;
+    t["latency_us"] = percentiles(latency_us);
+    topics[topic] = t;
+  }
+  return topics;
+}
+
+}  // namespace
+
+json compute_metrics(const RunData& run) {
+  json m;
+  auto meta = [&](const char* key, const char* fallback) {
+    const auto it = run.meta.find(key);
+    return it == run.meta.end() ? std::string(fallback) : it->second;
+  };
+  m["scenario"] = meta("scenario", "");
+  m["outcome"] = meta("outcome", "unknown");
+  m["outcome_detail"] = meta("outcome_detail", "");
+  m["controller"] = meta("controller", "");
+  m["mode"] = meta("mode", "");
+  m["seed"] = std::stoull(meta("seed", "0"));
+  m["wall_time_s"] = std::stod(meta("wall_time_s", "0"));
+  m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
+  m["legs"] = json::array();
+  m["laps"] = json::array();
+
+  if (!run.flightplans.empty() && !run.truth.empty()) {
+    const msg::Flightplan& plan = run.flightplans.front();
+    const auto starts = leg_starts(run, plan.plan_id());
+    const auto done = done_time(run, plan.plan_id());
+    const std::int64_t end_ns = run.truth.back().stamp_ns;
+    auto truth_at = [&](std::int64_t t) {
+      auto it = std::lower_bound(run.truth.begin(), run.truth.end(), t,
+                                 [](const auto& s, std::int64_t x) { return s.stamp_ns < x; });
+      return it == run.truth.end() ? run.truth.back() : *it;
+    };
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const auto& [key, start_ns] = starts[i];
+      if (key.index >= plan.waypoints().size()) continue;
+      const auto& wp = plan.waypoints()[key.index];
+      const std::int64_t leg_end = i + 1 < starts.size() ? starts[i + 1].second : (done ? std::max(*done, end_ns) : end_ns);
+      const Eigen::Vector3d to = to_eigen(wp.p_W());
+      Eigen::Vector3d from;
+      json from_label;
+      if (i == 0) {
+        from = to_eigen(truth_at(start_ns).msg.p_WB());
+        from_label = "start";
+      } else {
+        const auto& prev = plan.waypoints()[starts[i - 1].first.index];
+        from = to_eigen(prev.p_W());
+        from_label = starts[i - 1].first.index;
+      }
+      json leg;
+      leg["from"] = from_label;
+      leg["to"] = key.index;
+      leg["lap"] = key.lap;
+      leg["start_s"] = double(start_ns - run.t0_ns) * 1e-9;
+      leg["length_m"] = (to - from).norm();
+      const Eigen::Vector3d d = to - from;
+      double min_distance = std::numeric_limits<double>::infinity();
+      std::optional<std::int64_t> arrival;
+      double velocity_error = std::nan("");
+      double overshoot = 0.0;
+      for (const auto& s : run.truth) {
+        if (s.stamp_ns < start_ns) continue;
+        if (s.stamp_ns > leg_end) break;
+        const Eigen::Vector3d p = to_eigen(s.msg.p_WB());
+        min_distance = std::min(min_distance, (p - to).norm());
+        if (d.norm() < 1e-6) continue;
+        const double along = (p - to).dot(d.normalized());
+        if (!arrival && along >= 0.0) {
+          arrival = s.stamp_ns;
+          velocity_error = std::abs(to_eigen(s.msg.v_WB_W()).norm() - wp.speed_mps());
+        }
+        if (arrival) overshoot = std::max(overshoot, along);
+      }
+      leg["time_of_arrival_s"] = arrival ? json(double(*arrival - start_ns) * 1e-9) : json(nullptr);
+      leg["overshoot_m"] = arrival ? json(overshoot) : json(nullptr);
+      leg["velocity_error_mps"] = number_or_null(velocity_error);
+      leg["min_distance_m"] = number_or_null(min_distance);
+      m["legs"].push_back(leg);
+    }
+
+    // Laps: from heading for waypoint loop_start in one lap to heading for it in the next (or done).
+    std::vector<std::int64_t> lap_starts;
+    for (const auto& [key, t] : starts) {
+      if (key.index == plan.loop_start()) lap_starts.push_back(t);
+    }
+    if (plan.laps() > 1 || plan.waypoints().size() > 1) {
+      for (std::size_t k = 0; k < lap_starts.size(); ++k) {
+        const bool last = k + 1 == lap_starts.size();
+        if (last && !done) break;  // an unfinished lap has no time
+        const std::int64_t a = lap_starts[k];
+        const std::int64_t b = last ? *done : lap_starts[k + 1];
+        json lap;
+        lap["lap"] = k;
+        lap["lap_time_s"] = double(b - a) * 1e-9;
+        json mins = json::array();
+        for (std::size_t w = plan.loop_start(); w < plan.waypoints().size(); ++w) {
+          const auto& wp = plan.waypoints()[w];
+          double best = std::numeric_limits<double>::infinity();
+          for (const auto& s : run.truth) {
+            if (s.stamp_ns < a) continue;
+            if (s.stamp_ns > b) break;
+            best = std::min(best, (to_eigen(s.msg.p_WB()) - to_eigen(wp.p_W())).norm());
+          }
+          mins.push_back(number_or_null(best));
+        }
+        lap["min_distance_m"] = mins;
+        m["laps"].push_back(lap);
+      }
+    }
+  }
+
+  m["topics"] = topic_metrics(run);
+  std::vector<double> e2e;
+  if (!run.lockstep()) {
+    for (const auto& s : run.motors) {
+      if (s.msg.origin_ns() > 0) e2e.push_back(double(s.recv_ns - static_cast<std::int64_t>(s.msg.origin_ns())) * 1e-3);
+    }
+  }
+  m["e2e_latency_us"] = percentiles(e2e);
+  double max_touchdown = 0.0;
+  for (const auto& s : run.truth) {
+    if (std::isfinite(s.msg.touchdown_speed_mps())) max_touchdown = std::max(max_touchdown, s.msg.touchdown_speed_mps());
+  }
+  m["max_touchdown_speed_mps"] = max_touchdown;
+  return m;
+}
+
+json metric_at(const json& metrics, const std::string& path) {
+  const json* cur = &metrics;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    std::size_t j = path.find_first_of(".[", i);
+    const std::string key = path.substr(i, j == std::string::npos ? std::string::npos : j - i);
+    if (!key.empty()) {
+      if (key == "length" && cur->is_array()) return json(cur->size());
+      if (!cur->is_object() || !cur->contains(key)) return nullptr;
+      cur = &(*cur)[key];
+    }
+    if (j == std::string::npos) break;
+    if (path[j] == '[') {
+      const std::size_t close = path.find(']', j);
+      if (close == std::string::npos) return nullptr;
+      const std::string idx = path.substr(j + 1, close - j - 1);
+      long k = 0;
+      try {
+        k = std::stol(idx);
+      } catch (const std::exception&) {
+        return nullptr;
+      }
+      if (!cur->is_array()) return nullptr;
+      if (k < 0) k += static_cast<long>(cur->size());
+      if (k < 0 || static_cast<std::size_t>(k) >= cur->size()) return nullptr;
+      cur = &(*cur)[static_cast<std::size_t>(k)];
+      i = close + 1;
+      if (i < path.size() && path[i] == '.') ++i;
+    } else {
+      i = j + 1;
+    }
+  }
+  return *cur;
+}
+
+}  // namespace swiftlet::report

@@ -1,0 +1,119 @@
+#include "tools/sim_flight.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace swiftlet::tools {
+namespace {
+
+Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+}
+
+}  // namespace
+
+SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double max_tilt_deg,
+                                       const std::string& controller) {
+  SimFlightConfig c;
+  c.vehicle = vehicle;
+  c.vehicle.max_tilt_deg = max_tilt_deg;
+
+  guidance::VehicleParams& gv = c.guidance.vehicle;
+  gv.mass_kg = vehicle.mass_kg;
+  gv.drag_coefficient_kgps = vehicle.drag_coefficient_kgps;
+  gv.gravity_mps2 = vehicle.gravity_mps2;
+  gv.max_thrust_to_weight = vehicle.max_thrust_to_weight();
+  gv.max_tilt_deg = max_tilt_deg;
+  c.guidance.controller = controller;
+
+  const double tilt = max_tilt_deg * guidance::kDegToRad;
+  c.indi.max_tilt_deg = std::acos(std::cos(tilt) * std::cos(tilt)) / guidance::kDegToRad;
+  c.indi.rotor_thrust_coefficient = vehicle.rotor_thrust_coefficient;
+  c.indi.rotor_speed_min_radps = vehicle.rotor_speed_min_radps;
+  c.indi.rotor_speed_max_radps = vehicle.rotor_speed_max_radps;
+  c.indi.actuator_time_constant_s = vehicle.rotor_time_constant_s;
+  c.indi.max_roll_pitch_rate_degps = vehicle.max_roll_pitch_rate_degps;
+  c.indi.max_yaw_rate_degps = vehicle.max_yaw_rate_degps;
+  return c;
+}
+
+SimFlight::SimFlight(const SimFlightConfig& config)
+    : config_(config),
+      plant_(config.vehicle),
+      imu_(config.imu),
+      indi_(config.indi),
+      guidance_(guidance::make_controller(config.guidance)) {
+  sim::PlantState s;
+  s.p_WB = config.p_start_WB;
+  s.q_WB = euler_zyx(config.yaw_start_rad, 0.0, 0.0);
+  s.rotor_speed_radps.setConstant(config.vehicle.hover_rotor_speed_radps());
+  plant_.reset(s);
+  indi_.reset(s.rotor_speed_radps);
+}
+
+FlightSample SimFlight::step(const guidance::Target& target) {
+  const double dt = 1.0 / config_.control_rate_hz;
+  const sim::PlantState& x = plant_.state();
+  FlightSample out;
+  out.t_s = time_s();
+  out.p_WB = x.p_WB;
+  out.v_WB_W = x.v_WB_W;
+  const guidance::GuidanceState gs = guidance::GuidanceState::from_quaternion(x.p_WB, x.v_WB_W, x.q_WB);
+  out.roll_rad = gs.roll_rad;
+  out.pitch_rad = gs.pitch_rad;
+  out.yaw_rad = gs.yaw_rad;
+  out.command = guidance_->update(gs, target, out.t_s);
+
+  attitude::AttitudeSetpoint sp;
+  sp.q_sp_WB = euler_zyx(out.command.yaw_rad, out.command.pitch_rad, out.command.roll_rad);
+  sp.thrust_N = out.command.thrust_n;
+  const sim::ImuSample imu = imu_.sample(plant_, dt);
+  const attitude::IndiOutput cmd = indi_.update(sp, imu.w_WB_B, x.q_WB, dt);
+  const int n = std::max(config_.plant_substeps, 1);
+  for (int k = 0; k < n; ++k) plant_.step(dt / n, cmd.rotor_speed_cmd_radps);
+  ++ticks_;
+  return out;
+}
+
+std::vector<FlightSample> SimFlight::fly(const guidance::Target& target, double duration_s) {
+  const auto n = static_cast<std::size_t>(std::max(0.0, std::round(duration_s * config_.control_rate_hz)));
+  std::vector<FlightSample> trace;
+  trace.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) trace.push_back(step(target));
+  return trace;
+}
+
+LegMetrics measure_leg(const std::vector<FlightSample>& trace, const Eigen::Vector3d& p_start_WB,
+                       const guidance::Target& target) {
+  LegMetrics m;
+  if (trace.empty()) return m;
+  const Eigen::Vector3d leg = target.p_WT - p_start_WB;
+  const Eigen::Vector3d u = leg.norm() > 1e-9 ? Eigen::Vector3d(leg.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d v_desired = target.desired_speed_mps * u;
+  // Signed along-track distance past the target: negative before the plane, positive beyond.
+  auto past = [&](const FlightSample& s) { return (s.p_WB - target.p_WT).dot(u); };
+  for (std::size_t i = 0; i < trace.size(); ++i) {
+    const double s = past(trace[i]);
+    if (std::isnan(m.arrival_s)) {
+      if (s < 0.0) continue;
+      if (i == 0) {
+        m.arrival_s = trace[0].t_s;
+        m.velocity_error_mps = (trace[0].v_WB_W - v_desired).norm();
+      } else {
+        const double s0 = past(trace[i - 1]);
+        const double f = s0 < s ? -s0 / (s - s0) : 1.0;
+        m.arrival_s = trace[i - 1].t_s + f * (trace[i].t_s - trace[i - 1].t_s);
+        const Eigen::Vector3d v = trace[i - 1].v_WB_W + f * (trace[i].v_WB_W - trace[i - 1].v_WB_W);
+        m.velocity_error_mps = (v - v_desired).norm();
+      }
+    }
+    m.overshoot_m = std::max(m.overshoot_m, s);
+  }
+  m.final_error_m = (trace.back().p_WB - target.p_WT).norm();
+  m.final_speed_mps = trace.back().v_WB_W.norm();
+  return m;
+}
+
+}  // namespace swiftlet::tools
