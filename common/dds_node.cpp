@@ -99,7 +99,9 @@ dds::Topic* Node::find_or_create_topic(const std::string& topic, const std::stri
 dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profile,
                                      std::optional<std::int32_t> strength) {
   dds::DataWriterQos qos;
-  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+  // In lockstep a "<profile>_lockstep" variant, where the file has one, replaces the profile.
+  if (!(gated_ && publisher_->get_datawriter_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK) &&
+      publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(options_.qos_file + ": no data_writer profile '" + profile + "' (topic '" +
                    topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
   }
@@ -112,7 +114,8 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
 dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profile,
                                      dds::DataReaderListener* listener) {
   dds::DataReaderQos qos;
-  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+  if (!(gated_ && subscriber_->get_datareader_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK) &&
+      subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(options_.qos_file + ": no data_reader profile '" + profile + "' (topic '" +
                    topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
   }
@@ -146,6 +149,11 @@ std::map<std::string, std::uint64_t> Node::published_counts() const {
   std::map<std::string, std::uint64_t> counts;
   for (const auto* w : writers_) counts[w->topic()] += w->published();
   return counts;
+}
+
+std::vector<CountedWriter*> Node::writers() const {
+  std::lock_guard lock(registry_mutex_);
+  return writers_;
 }
 
 std::vector<GatedReader*> Node::readers() const {

@@ -53,6 +53,8 @@ class CountedWriter {
   virtual ~CountedWriter() = default;
   virtual const std::string& topic() const = 0;
   virtual std::uint64_t published() const = 0;
+  /// Readers currently matched (discovery).
+  virtual int matched_readers() const = 0;
 };
 
 /// What the lockstep clock needs of every reader: its topic, how many samples arrived, and a way
@@ -112,6 +114,8 @@ class Node {
   std::map<std::string, std::uint64_t> published_counts() const;
   /// Every reader of this node (lockstep gating).
   std::vector<GatedReader*> readers() const;
+  /// Every writer of this node (lockstep start-up handshake).
+  std::vector<CountedWriter*> writers() const;
 
   /// Wakes wait_for_arrival(); readers call it for every sample.
   void notify_arrival();
@@ -182,6 +186,7 @@ class Publisher final : public CountedWriter {
     writer_->get_publication_matched_status(status);
     return status.current_count;
   }
+  int matched_readers() const override { return matched_subscribers(); }
 
  private:
   friend class Node;

@@ -23,6 +23,18 @@ std::map<std::string, std::uint64_t> matched_counts(const Node& node) {
   return m;
 }
 
+// Per topic this node writes, the fewest readers any of its writers has matched.
+std::map<std::string, std::uint64_t> readers_matched(const Node& node) {
+  std::map<std::string, std::uint64_t> m;
+  for (const auto* w : node.writers()) {
+    if (is_clock_topic(w->topic())) continue;
+    const auto n = static_cast<std::uint64_t>(w->matched_readers());
+    const auto it = m.find(w->topic());
+    m[w->topic()] = it == m.end() ? n : std::min(it->second, n);
+  }
+  return m;
+}
+
 std::map<std::string, std::uint64_t> own_counts(const Node& node) {
   auto counts = node.published_counts();
   counts.erase(topics::kClock);
@@ -141,6 +153,7 @@ void LockstepFollower::say_hello() {
   hello.participant(node_.name().substr(0, 31));
   fill(hello.counts(), own_counts(node_), 16);
   fill(hello.matched(), matched_counts(node_), 32);
+  fill(hello.readers_matched(), readers_matched(node_), 16);
   done_pub_->publish(hello);
 }
 
@@ -194,26 +207,33 @@ void LockstepMaster::stop() {
 }
 
 void LockstepMaster::wait_for_followers() {
-  // Start-up handshake: every follower repeats a hello (StepDone at stamp 0) with the topics it
-  // writes and, per topic it reads, the writers it has matched. Ticking starts when every
-  // reader of every participant has matched every participant that writes its topic.
+  // Start-up handshake: every follower repeats a hello (StepDone at stamp 0) with, per topic it
+  // writes, the readers its writer has matched and, per topic it reads, the writers its reader
+  // has matched. Discovery is matched from both ends separately, and a sample written before
+  // its writer knows a reader is not delivered to it, so ticking starts only when both ends of
+  // every writer-reader pair have matched.
   struct Hello {
-    std::map<std::string, std::uint64_t> writes;
-    std::map<std::string, std::uint64_t> matched;
+    std::map<std::string, std::uint64_t> writes;  // topic -> readers matched
+    std::map<std::string, std::uint64_t> matched;  // topic -> writers matched
   };
   std::map<std::string, Hello> hellos;
   auto ready = [&] {
     if (static_cast<int>(hellos.size()) < followers_) return false;
     std::map<std::string, Hello> all = hellos;
-    all[node_.name()] = Hello{own_counts(node_), matched_counts(node_)};
-    std::map<std::string, std::uint64_t> writers;
+    all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_)};
+    std::map<std::string, std::uint64_t> writers, readers;
     for (const auto& [name, h] : all) {
       for (const auto& [topic, n] : h.writes) ++writers[topic];
+      for (const auto& [topic, n] : h.matched) ++readers[topic];
     }
     for (const auto& [name, h] : all) {
       for (const auto& [topic, n] : h.matched) {
         const auto it = writers.find(topic);
         if (it != writers.end() && n < it->second) return false;
+      }
+      for (const auto& [topic, n] : h.writes) {
+        const auto it = readers.find(topic);
+        if (it != readers.end() && n < it->second) return false;
       }
     }
     return true;
@@ -221,7 +241,7 @@ void LockstepMaster::wait_for_followers() {
   const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
   while (!stop_.load()) {
     done_sub_->drain([&](const msg::StepDone& d) {
-      if (d.stamp_ns() == 0) hellos[d.participant().to_string()] = Hello{to_map(d.counts()), to_map(d.matched())};
+      if (d.stamp_ns() == 0) hellos[d.participant().to_string()] = Hello{to_map(d.readers_matched()), to_map(d.matched())};
     });
     if (ready()) return;
     if (std::chrono::steady_clock::now() > deadline) {

@@ -1,5 +1,5 @@
 # The swiftlet command line (build/bin/swiftlet) and the libraries behind its verbs.
-find_package(nlohmann_json REQUIRED)
+
 
 add_library(swiftlet_tools STATIC attitude_steps.cpp)
 target_link_libraries(swiftlet_tools PUBLIC swiftlet_params Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
@@ -9,7 +9,9 @@ add_library(swiftlet_report STATIC
   report/run_data.cpp
   report/metrics.cpp
   report/finish_run.cpp
-  report/build_report.cpp)
+  report/build_report.cpp
+  report/csv_export.cpp
+  report/compare.cpp)
 target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nlohmann_json::nlohmann_json Eigen3::Eigen
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
@@ -26,7 +28,8 @@ add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp tra
 target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
-add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp)
+add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp
+  report_command.cpp export_command.cpp compare_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
   swiftlet_guidance swiftlet_warnings)

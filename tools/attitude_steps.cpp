@@ -92,10 +92,17 @@ StepSequence load_sequence(const std::string& path) {
     throw params::ParamError(path + ": not valid YAML: " + e.what());
   }
   if (!root.IsMap()) throw params::ParamError(path + ": the document must be a map with keys altitude_m, takeoff_s, steps");
-  reject_unknown(root, {"altitude_m", "takeoff_s", "steps"}, path);
+  reject_unknown(root, {"altitude_m", "takeoff_s", "hold_position", "steps"}, path);
   StepSequence seq;
   seq.altitude_m = read_number(root, "altitude_m", 0.2, 20.0, seq.altitude_m, path);
   seq.takeoff_s = read_number(root, "takeoff_s", 0.5, 30.0, seq.takeoff_s, path);
+  if (root["hold_position"]) {
+    try {
+      seq.hold_position = root["hold_position"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw params::ParamError(path + ": key 'hold_position' must be true or false");
+    }
+  }
   const YAML::Node steps = root["steps"];
   if (!steps.IsSequence() || steps.size() == 0) {
     throw params::ParamError(path + ": key 'steps' must be a non-empty list of steps");
@@ -104,7 +111,9 @@ StepSequence load_sequence(const std::string& path) {
     const std::string where = path + ": steps[" + std::to_string(i) + "]";
     const YAML::Node n = steps[i];
     if (!n.IsMap()) throw params::ParamError(where + " must be a map");
-    reject_unknown(n, {"name", "duration_s", "settle_s", "roll_deg", "pitch_deg", "yaw_deg", "max_error_deg"}, where);
+    reject_unknown(n, {"name", "duration_s", "settle_s", "roll_deg", "pitch_deg", "yaw_deg", "max_error_deg",
+                       "max_position_error_m"},
+                   where);
     AttitudeStep s;
     s.name = n["name"] ? n["name"].as<std::string>() : "step " + std::to_string(i);
     s.duration_s = read_number(n, "duration_s", 0.05, 600.0, s.duration_s, where);
@@ -113,6 +122,7 @@ StepSequence load_sequence(const std::string& path) {
     s.pitch_rad = read_number(n, "pitch_deg", -60.0, 60.0, 0.0, where) * kDeg;
     s.yaw_rad = read_number(n, "yaw_deg", -180.0, 180.0, 0.0, where) * kDeg;
     if (n["max_error_deg"]) s.max_error_rad = read_number(n, "max_error_deg", 0.01, 90.0, 0.0, where) * kDeg;
+    if (n["max_position_error_m"]) s.max_position_error_m = read_number(n, "max_position_error_m", 0.001, 100.0, 0.0, where);
     seq.steps.push_back(s);
   }
   return seq;
@@ -128,6 +138,23 @@ double altitude_hold_thrust_N(double mass_kg, double gravity_mps2, double max_th
   return std::clamp(mass_kg * a_up / cos_tilt, 0.1 * mass_kg * gravity_mps2, 0.9 * max_thrust_N);
 }
 
+Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, const Eigen::Vector3d& p_WB,
+                                          const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& p_hold_W,
+                                          double gravity_mps2) {
+  constexpr double kP = 1.5;  // 1/s^2
+  constexpr double kD = 2.0;  // 1/s
+  constexpr double kMaxTilt = 10.0 * kDeg;
+  const Eigen::Vector2d a = kP * (p_hold_W - p_WB).head<2>() - kD * v_WB_W.head<2>();
+  const Eigen::Vector3d rpy = euler_zyx(q_sequence);
+  // Small-angle inversion in the heading frame: pitch down (negative) accelerates forward.
+  const double c = std::cos(rpy.z()), s = std::sin(rpy.z());
+  const double a_fwd = c * a.x() + s * a.y();
+  const double a_right = -s * a.x() + c * a.y();
+  const double pitch = rpy.y() + std::clamp(-std::atan2(a_fwd, gravity_mps2), -kMaxTilt, kMaxTilt);
+  const double roll = rpy.x() + std::clamp(std::atan2(a_right, gravity_mps2), -kMaxTilt, kMaxTilt);
+  return from_euler(roll, pitch, rpy.z());
+}
+
 Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q) {
   const double roll = std::atan2(2.0 * (q.w() * q.x() + q.y() * q.z()), 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
   const double pitch = std::asin(std::clamp(2.0 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
@@ -137,10 +164,10 @@ Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q) {
 
 StepTracker::StepTracker(const StepSequence& seq) : seq_(seq), per_step_(seq.steps.size()) {}
 
-void StepTracker::add(double t_s, const Eigen::Quaterniond& q_WB) {
+void StepTracker::add(double t_s, const Eigen::Quaterniond& q_WB, double p_error_m) {
   const int i = seq_.step_at(t_s);
   if (i < 0 || i >= static_cast<int>(per_step_.size())) return;
-  per_step_[static_cast<std::size_t>(i)].push_back({t_s, q_WB});
+  per_step_[static_cast<std::size_t>(i)].push_back({t_s, q_WB, p_error_m});
 }
 
 std::vector<StepResult> StepTracker::results() const {
@@ -154,12 +181,14 @@ std::vector<StepResult> StepTracker::results() const {
     StepResult r;
     r.name = s.name;
     r.limit_deg = s.max_error_rad ? std::optional<double>(*s.max_error_rad / kDeg) : std::nullopt;
+    r.position_limit_m = s.max_position_error_m;
     double sum2 = 0.0;
     for (const auto& m : per_step_[i]) {
       if (m.t_s < start + s.settle_s) continue;
       const double e = angle_between(m.q_WB, q_d);
       sum2 += e * e;
       r.max_error_deg = std::max(r.max_error_deg, e / kDeg);
+      r.max_position_error_m = std::max(r.max_position_error_m, m.p_error_m);
       ++r.samples;
     }
     r.rms_error_deg = r.samples ? std::sqrt(sum2 / double(r.samples)) / kDeg : kNaN;
@@ -179,7 +208,8 @@ std::vector<StepResult> StepTracker::results() const {
       }
       r.overshoot_pct = std::max(0.0, peak - 1.0) * 100.0;
     }
-    r.passed = !r.limit_deg || (r.samples > 0 && r.max_error_deg <= *r.limit_deg);
+    r.passed = (!r.limit_deg || (r.samples > 0 && r.max_error_deg <= *r.limit_deg)) &&
+               (!r.position_limit_m || (r.samples > 0 && r.max_position_error_m <= *r.position_limit_m));
     out.push_back(r);
     previous = target;
     start += s.duration_s;
@@ -188,15 +218,20 @@ std::vector<StepResult> StepTracker::results() const {
 }
 
 std::string format_results(const std::vector<StepResult>& results) {
-  std::string out = "| step | samples | rms error (deg) | max error (deg) | limit (deg) | rise time (s) | overshoot (%) | result |\n"
-                    "|---|---|---|---|---|---|---|---|\n";
+  std::string out =
+      "| step | samples | rms error (deg) | max error (deg) | limit (deg) | rise time (s) | overshoot (%) | "
+      "max position error (m) | result |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   char line[256];
   for (const auto& r : results) {
     const std::string limit = r.limit_deg ? std::to_string(*r.limit_deg).substr(0, 4) : "-";
-    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %s | %s | %s | %s |\n", r.name.c_str(), r.samples,
+    const std::string pos = r.position_limit_m || r.max_position_error_m > 0.0
+                                ? std::to_string(r.max_position_error_m).substr(0, 5)
+                                : "-";
+    std::snprintf(line, sizeof line, "| %s | %zu | %.2f | %.2f | %s | %s | %s | %s | %s |\n", r.name.c_str(), r.samples,
                   r.rms_error_deg, r.max_error_deg, limit.c_str(),
                   std::isnan(r.rise_time_s) ? "-" : std::to_string(r.rise_time_s).substr(0, 5).c_str(),
-                  std::isnan(r.overshoot_pct) ? "-" : std::to_string(r.overshoot_pct).substr(0, 5).c_str(),
+                  std::isnan(r.overshoot_pct) ? "-" : std::to_string(r.overshoot_pct).substr(0, 5).c_str(), pos.c_str(),
                   r.passed ? "pass" : "FAIL");
     out += line;
   }

@@ -19,11 +19,13 @@ struct AttitudeStep {
   double pitch_rad = 0.0;                  // rad, desired pitch
   double yaw_rad = 0.0;                    // rad, desired yaw
   std::optional<double> max_error_rad;     // rad, largest allowed attitude error after settling
+  std::optional<double> max_position_error_m;  // m, largest allowed distance from the hold point after settling
 };
 
 struct StepSequence {
   double altitude_m = 1.0;                 // m above ground held by the thrust loop
   double takeoff_s = 3.0;                  // s, level climb before the first step
+  bool hold_position = false;              // a horizontal PD on position tilts the vehicle back to its start
   std::vector<AttitudeStep> steps;
 
   double total_s() const;
@@ -42,6 +44,11 @@ StepSequence load_sequence(const std::string& path);
 double altitude_hold_thrust_N(double mass_kg, double gravity_mps2, double max_thrust_N, double z_m, double vz_mps,
                               double z_ref_m, const Eigen::Quaterniond& q_WB);
 
+/// The sequence's attitude tilted by a horizontal position hold toward p_hold_W (PD, 10 deg limit).
+Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, const Eigen::Vector3d& p_WB,
+                                          const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& p_hold_W,
+                                          double gravity_mps2);
+
 /// Roll, pitch, yaw (ZYX Euler, rad) of a body-to-world quaternion.
 Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q_WB);
 
@@ -50,6 +57,8 @@ struct StepResult {
   std::size_t samples = 0;                 // samples judged (after settling)
   double rms_error_deg = 0.0;              // deg, attitude error after settling
   double max_error_deg = 0.0;              // deg
+  double max_position_error_m = 0.0;       // m, from the hold point after settling (hold_position only)
+  std::optional<double> position_limit_m;  // m, the step's max_position_error_m
   double rise_time_s = 0.0;                // s, to 90 % of a step of the stepped axis; NaN if no step
   double overshoot_pct = 0.0;              // %, beyond the target on the stepped axis; NaN if no step
   std::optional<double> limit_deg;         // deg, the step's max_error_deg
@@ -60,13 +69,15 @@ struct StepResult {
 class StepTracker {
  public:
   explicit StepTracker(const StepSequence& seq);
-  void add(double t_s, const Eigen::Quaterniond& q_WB);
+  /// p_error_m: distance from the hold point (0 without position hold).
+  void add(double t_s, const Eigen::Quaterniond& q_WB, double p_error_m = 0.0);
   std::vector<StepResult> results() const;
 
  private:
   struct Sample {
     double t_s;
     Eigen::Quaterniond q_WB;
+    double p_error_m;
   };
   const StepSequence& seq_;
   std::vector<std::vector<Sample>> per_step_;

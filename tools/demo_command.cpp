@@ -31,6 +31,8 @@ struct DemoOptions {
   std::string out_dir;
   int domain = -1;
   bool check = false;
+  bool estimator = false;       // also run mocap and the estimator; fly on estimator/state
+  double mocap_rate_hz = 120.0;
   std::vector<std::string> plant_set;
   std::vector<std::string> attitude_set;
   double discovery_timeout_s = 15.0;
@@ -76,12 +78,17 @@ int run_demo(const DemoOptions& o) {
   std::vector<std::unique_ptr<ChildProcess>> children;
   children.push_back(start("plant", plant_set));
   std::vector<std::string> attitude_set = o.attitude_set;
-  attitude_set.insert(attitude_set.begin(), "attitude_source=truth");  // no estimator in this demo
+  attitude_set.insert(attitude_set.begin(), std::string("attitude_source=") + (o.estimator ? "estimator" : "truth"));
   children.push_back(start("attitude", attitude_set));
+  if (o.estimator) {
+    children.push_back(start("mocap", {"mocap.rate_hz=" + std::to_string(o.mocap_rate_hz)}));
+    children.push_back(start("estimator", {"vehicle_file=" + resolve_deploy_path(o.vehicle)}));
+  }
 
   Node node(NodeOptions{"demo", domain, ""});
   auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
   auto truth_sub = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+  auto state_sub = node.subscriber<msg::StateEstimate>(topics::kState, "sensor", 0);
 
   auto child_died = [&]() -> std::string {
     for (auto& c : children) {
@@ -89,9 +96,11 @@ int run_demo(const DemoOptions& o) {
     }
     return {};
   };
-  std::cout << "demo: plant and attitude on DDS domain " << domain << ", logs in " << logs << "\n";
+  std::cout << "demo: plant, attitude" << (o.estimator ? ", mocap (" + std::to_string(o.mocap_rate_hz) + " Hz), estimator" : "")
+            << " on DDS domain " << domain << ", logs in " << logs << "\n";
   const auto discovery_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.discovery_timeout_s);
-  while (!(truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0)) {
+  while (!(truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0 &&
+           (!o.estimator || state_sub->received() > 0))) {
     if (const auto e = child_died(); !e.empty()) {
       std::cerr << "demo: " << e << "\n";
       return 1;
@@ -106,6 +115,8 @@ int run_demo(const DemoOptions& o) {
 
   StepTracker tracker(seq);
   const std::int64_t t0 = executor.now_ns();
+  const Eigen::Vector3d p_start = to_eigen(truth_sub->latest()->p_WB());
+  auto hold_point = [&](double t) { return Eigen::Vector3d(p_start.x(), p_start.y(), seq.z_ref(t)); };
   int last_step = -2;
   std::string failure;
   executor.add_periodic("setpoints", 512.0, [&](std::int64_t now) {
@@ -115,21 +126,38 @@ int run_demo(const DemoOptions& o) {
       return;
     }
     truth_sub->drain([&](const msg::GroundTruth& s) {
-      tracker.add(ns_to_s(static_cast<std::int64_t>(s.stamp_ns()) - t0), to_quat(s.q_WB()));
+      const double ts = ns_to_s(static_cast<std::int64_t>(s.stamp_ns()) - t0);
+      const double p_error = seq.hold_position ? (to_eigen(s.p_WB()) - hold_point(ts)).norm() : 0.0;
+      tracker.add(ts, to_quat(s.q_WB()), p_error);
     });
-    const auto truth = truth_sub->latest();
+    // The vehicle is flown on what it would know: the estimate when one runs, else truth.
+    Eigen::Vector3d p_WB, v_WB_W;
+    Eigen::Quaterniond q_WB;
+    if (o.estimator) {
+      const auto est = state_sub->latest();
+      p_WB = to_eigen(est->p_WB());
+      v_WB_W = to_eigen(est->v_WB_W());
+      q_WB = to_quat(est->q_WB());
+    } else {
+      const auto truth = truth_sub->latest();
+      p_WB = to_eigen(truth->p_WB());
+      v_WB_W = to_eigen(truth->v_WB_W());
+      q_WB = to_quat(truth->q_WB());
+    }
     const int step = seq.step_at(t);
     if (step != last_step && step >= 0 && step < static_cast<int>(seq.steps.size())) {
       std::cout << "demo: t = " << std::fixed << std::setprecision(1) << t << " s  "
                 << seq.steps[static_cast<std::size_t>(step)].name << "\n";
     }
     last_step = step;
-    const Eigen::Quaterniond q_d = seq.q_WB_desired(t);
+    const Eigen::Quaterniond q_d = seq.hold_position ? position_hold_attitude(seq.q_WB_desired(t), p_WB, v_WB_W,
+                                                                              hold_point(t), vehicle.gravity_mps2)
+                                                     : seq.q_WB_desired(t);
     msg::AttitudeSetpoint sp;
     sp.stamp_ns(static_cast<std::uint64_t>(now));
     sp.q_WB(to_array(q_d));
     sp.thrust_n(altitude_hold_thrust_N(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_N(),
-                                       truth->p_WB()[2], truth->v_WB_W()[2], seq.z_ref(t), to_quat(truth->q_WB())));
+                                       p_WB.z(), v_WB_W.z(), seq.z_ref(t), q_WB));
     sp.w_WB_B_ff(nan_array<3>());
     sp.source("demo-steps");
     setpoint_pub->publish(sp);
@@ -179,6 +207,8 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--plant-set", o->plant_set, "parameter override for the plant, key=value (repeatable)");
   cmd->add_option("--attitude-set", o->attitude_set, "parameter override for the attitude loop (repeatable)");
   cmd->add_option("--discovery-timeout", o->discovery_timeout_s, "s to wait for the processes");
+  cmd->add_flag("--estimator", o->estimator, "also run mocap and the estimator, and fly on estimator/state");
+  cmd->add_option("--mocap-rate", o->mocap_rate_hz, "mocap rate with --estimator, Hz")->check(CLI::Range(1.0, 1000.0));
   cmd->callback([o] { throw CLI::RuntimeError(run_demo(*o)); });
 }
 

@@ -1,8 +1,11 @@
 // The swiftlet command line: one executable, one subcommand per verb.
+#include "tools/compare_command.hpp"
 #include "tools/demo_command.hpp"
+#include "tools/export_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
 #include "tools/plan_command.hpp"
+#include "tools/report_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +16,9 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_plan_command(app);
   swiftlet::launch::add_launch_command(app);
   swiftlet::tools::add_fit_transition_command(app);
+  swiftlet::tools::add_report_command(app);
+  swiftlet::tools::add_export_command(app);
+  swiftlet::tools::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -97,6 +97,42 @@
       </qos>
     </data_reader>
 
+    <!-- Lockstep variants: in lockstep every node uses "<profile>_lockstep" where one exists. The
+         clock protocol counts samples, so none may be lost: reliable, with room for a few ticks. -->
+    <data_writer profile_name="sensor_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="sensor_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+    <data_writer profile_name="command_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="command_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+      </qos>
+    </data_reader>
+    <data_writer profile_name="health_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="health_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+
     <!-- lockstep: the clock protocol loses nothing. -->
     <data_writer profile_name="lockstep">
       <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>

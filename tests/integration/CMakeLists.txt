@@ -9,3 +9,73 @@ add_test(NAME integration.plant_attitude.hover_pitch_step
     --sequence ${CMAKE_CURRENT_SOURCE_DIR}/hover_pitch.yaml
     --out ${CMAKE_BINARY_DIR}/test-runs/hover_pitch_step)
 set_tests_properties(integration.plant_attitude.hover_pitch_step PROPERTIES LABELS integration TIMEOUT 120)
+
+# Plant, mocap, estimator and attitude in real time: hover 5 s on the estimator, 120 Hz and 10 Hz mocap.
+set(domain_120 231)
+set(domain_10 232)
+foreach(rate 120 10)
+  add_test(NAME integration.estimator.hover_${rate}hz
+    COMMAND swiftlet_cli demo --check --estimator --mocap-rate ${rate} --domain ${domain_${rate}}
+      --sequence ${CMAKE_CURRENT_SOURCE_DIR}/hover_estimator.yaml
+      --out ${CMAKE_BINARY_DIR}/test-runs/hover_estimator_${rate}hz)
+  set_tests_properties(integration.estimator.hover_${rate}hz PROPERTIES LABELS integration TIMEOUT 120)
+endforeach()
+
+# Scenarios in lockstep with their expect: blocks: the seed's six motion primitives with every
+# controller (domains 101-118), the rectangle with bang-bang and PID (119-120).
+set(primitive_runs)
+set(domain 100)
+foreach(primitive forward backward sideways forward-sideways forward-up forward-down)
+  foreach(controller bangbang bangbang-comp pid)
+    math(EXPR domain "${domain} + 1")
+    set(run ${CMAKE_BINARY_DIR}/test-runs/primitives/${primitive}-${controller})
+    list(APPEND primitive_runs ${run})
+    add_test(NAME scenario.${primitive}.${controller}
+      COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/${primitive}.yaml --lockstep --quiet
+        --controller ${controller} --domain ${domain} --out ${run})
+    set_tests_properties(scenario.${primitive}.${controller} PROPERTIES LABELS scenario TIMEOUT 300
+      FIXTURES_SETUP primitive_runs)
+  endforeach()
+endforeach()
+set(rectangle_runs)
+foreach(controller bangbang pid)
+  math(EXPR domain "${domain} + 1")
+  set(run ${CMAKE_BINARY_DIR}/test-runs/rectangle/rectangle-${controller})
+  list(APPEND rectangle_runs ${run})
+  add_test(NAME scenario.rectangle.${controller}
+    COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle.yaml --lockstep --quiet
+      --controller ${controller} --domain ${domain} --out ${run})
+  set_tests_properties(scenario.rectangle.${controller} PROPERTIES LABELS scenario TIMEOUT 300
+    FIXTURES_SETUP rectangle_runs)
+endforeach()
+
+# The seed's Table III ordering across controllers, from the runs above.
+add_test(NAME scenario.primitives.seed_ordering
+  COMMAND swiftlet_cli compare ${primitive_runs} --html ${CMAKE_BINARY_DIR}/test-runs/primitives/compare.html
+    --expect "bangbang.time_of_arrival_s < pid.time_of_arrival_s"
+    --expect "bangbang-comp.overshoot_m < bangbang.overshoot_m"
+    --expect "bangbang-comp.velocity_error_mps < bangbang.velocity_error_mps"
+    --expect "pid.overshoot_m < bangbang-comp.overshoot_m")
+set_tests_properties(scenario.primitives.seed_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED primitive_runs)
+add_test(NAME scenario.rectangle.seed_ordering
+  COMMAND swiftlet_cli compare ${rectangle_runs} --html ${CMAKE_BINARY_DIR}/test-runs/rectangle/compare.html
+    --expect "bangbang.lap_time_s < pid.lap_time_s")
+set_tests_properties(scenario.rectangle.seed_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED rectangle_runs)
+
+# Determinism: two lockstep runs, same scenario and seed, byte-identical CSV exports (domains 121-122).
+add_test(NAME scenario.determinism
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-sideways.yaml ${CMAKE_BINARY_DIR}/test-runs/determinism 121 122)
+set_tests_properties(scenario.determinism PROPERTIES LABELS scenario TIMEOUT 300)
+
+# Real time: a short scenario completes (domain 123).
+add_test(NAME scenario.realtime_smoke
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet --controller pid
+    --domain 123 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
+set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120)
+
+# Ctrl-C and a crashing component leave no process behind (domains 124-125).
+swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
+target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_launch swiftlet_cli)

@@ -407,6 +407,8 @@ int Launcher::run() {
     truth_sub_.reset();
     plan_pub_.reset();
     health.clear();
+    executor.reset();  // its clock reader and writer belong to the node
+    follower_ = nullptr;
   }
   // Every process gets SIGTERM at once, so none waits on another's clock; stragglers get SIGKILL.
   {

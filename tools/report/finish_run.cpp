@@ -32,29 +32,42 @@ std::vector<ExpectationResult> check_expectations(const launch::Scenario& s, con
   return out;
 }
 
+json metrics_for_run(const RunData& run, std::uint64_t undecodable, const launch::Scenario* s) {
+  json metrics = compute_metrics(run);
+  metrics["undecodable_samples"] = undecodable;
+  json expectations = json::array();
+  bool all_held = true;
+  if (s) {
+    for (const auto& r : check_expectations(*s, metrics)) {
+      expectations.push_back({{"metric", r.metric}, {"wanted", r.wanted}, {"got", r.got}, {"held", r.held}});
+      all_held = all_held && r.held;
+    }
+  }
+  metrics["expectations"] = expectations;
+  if (metrics["outcome"] == "completed" && !all_held) metrics["outcome"] = "failed-expectation";
+  return metrics;
+}
+
 int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet) {
   recorder::Recording rec(run_dir + "/recording.sqlite", recorder::Recording::Mode::ReadOnly);
   std::uint64_t undecodable = 0;
   const RunData run = load_run(rec, &undecodable);
-  json metrics = compute_metrics(run);
-  metrics["undecodable_samples"] = undecodable;
+  const json metrics = metrics_for_run(run, undecodable, &s);
   const auto results = check_expectations(s, metrics);
-  json expectations = json::array();
-  bool all_held = true;
-  for (const auto& r : results) {
-    expectations.push_back({{"metric", r.metric}, {"wanted", r.wanted}, {"got", r.got}, {"held", r.held}});
-    all_held = all_held && r.held;
-  }
-  metrics["expectations"] = expectations;
-  if (metrics["outcome"] == "completed" && !all_held) metrics["outcome"] = "failed-expectation";
   std::ofstream(run_dir + "/metrics.json") << metrics.dump(2) << "\n";
-  build_report(run_dir, metrics);
+  // The metrics decide the exit code; a report that cannot be drawn must not change it.
+  try {
+    const ReportResult r = build_report(run_dir, metrics, ReportOptions{});
+    if (!r.plots_missing.empty()) std::cerr << "launch: report without plots: " << r.plots_missing << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "launch: no report: " << e.what() << "\n";
+  }
 
   const std::string outcome = metrics["outcome"];
   if (!quiet || outcome != "completed") {
     std::cerr << "launch: " << outcome;
     if (!metrics["outcome_detail"].get<std::string>().empty()) std::cerr << " (" << metrics["outcome_detail"].get<std::string>() << ")";
-    std::cerr << ", sim " << metrics["sim_time_s"].get<double>() << " s in " << metrics["wall_time_s"].get<double>()
+    std::cerr << ", sim " << metrics["sim_time_s"].get<double>() << " s in " << metrics["wall_time_s"].dump()
               << " s wall\n";
     for (const auto& leg : metrics["legs"]) {
       std::cerr << "  leg " << leg["from"].dump() << " -> " << leg["to"].dump() << ": arrival "

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <string>
+#include <type_traits>
 
 namespace swiftlet::report {
 
@@ -14,6 +16,17 @@ namespace {
 using nlohmann::json;
 
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+template <class T>
+json parse_number(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const T v = std::is_floating_point_v<T> ? T(std::stod(text, &used)) : T(std::stoull(text, &used));
+    return used == text.size() ? json(v) : json(nullptr);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
 
 json percentiles(std::vector<double> v) {
   if (v.empty()) return nullptr;
@@ -82,8 +95,10 @@ json compute_metrics(const RunData& run) {
   m["outcome_detail"] = meta("outcome_detail", "");
   m["controller"] = meta("controller", "");
   m["mode"] = meta("mode", "");
-  m["seed"] = std::stoull(meta("seed", "0"));
-  m["wall_time_s"] = std::stod(meta("wall_time_s", "0"));
+  // The meta table is text; a value that is no number (a hand-edited recording) becomes null
+  // rather than an exception out of every report.
+  m["seed"] = parse_number<std::uint64_t>(meta("seed", "0"));
+  m["wall_time_s"] = parse_number<double>(meta("wall_time_s", "0"));
   m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
   m["legs"] = json::array();
   m["laps"] = json::array();
@@ -150,7 +165,9 @@ json compute_metrics(const RunData& run) {
     for (const auto& [key, t] : starts) {
       if (key.index == plan.loop_start()) lap_starts.push_back(t);
     }
-    if (plan.laps() > 1 || plan.waypoints().size() > 1) {
+    // Only a circuit has laps: a rest-to-rest primitive (one pass, loop_start 0) has none, else
+    // its take-off and manoeuvre would count as a "lap" and enter the lap-time means.
+    if (plan.laps() > 1 || plan.loop_start() > 0) {
       for (std::size_t k = 0; k < lap_starts.size(); ++k) {
         const bool last = k + 1 == lap_starts.size();
         if (last && !done) break;  // an unfinished lap has no time
@@ -199,7 +216,8 @@ json metric_at(const json& metrics, const std::string& path) {
     std::size_t j = path.find_first_of(".[", i);
     const std::string key = path.substr(i, j == std::string::npos ? std::string::npos : j - i);
     if (!key.empty()) {
-      if (key == "length" && cur->is_array()) return json(cur->size());
+      // "count" is the spelling launch/scenario.hpp documents for the same thing.
+      if ((key == "length" || key == "count") && cur->is_array()) return json(cur->size());
       if (!cur->is_object() || !cur->contains(key)) return nullptr;
       cur = &(*cur)[key];
     }
@@ -210,7 +228,9 @@ json metric_at(const json& metrics, const std::string& path) {
       const std::string idx = path.substr(j + 1, close - j - 1);
       long k = 0;
       try {
-        k = std::stol(idx);
+        std::size_t used = 0;
+        k = std::stol(idx, &used);
+        if (used != idx.size()) return nullptr;  // "1x" is no index
       } catch (const std::exception&) {
         return nullptr;
       }

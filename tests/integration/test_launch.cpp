@@ -1,0 +1,128 @@
+// The launcher as a user runs it: Ctrl-C and a crashing component both end the run with every
+// process gone and a run directory that says what happened.
+#include "common/process.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+using namespace swiftlet;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+// Processes (other than `except`) started with "--domain <domain>" on their command line.
+std::vector<pid_t> processes_on_domain(int domain, pid_t except = -1) {
+  std::vector<pid_t> out;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream f(entry.path() / "cmdline");
+    std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    std::vector<std::string> args;
+    std::stringstream ss(all);
+    for (std::string a; std::getline(ss, a, '\0');) args.push_back(a);
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+      if (args[i] == "--domain" && args[i + 1] == std::to_string(domain)) {
+        const pid_t pid = std::stoi(name);
+        // A zombie is gone already; only its exit status is left to collect.
+        std::ifstream stat(entry.path() / "stat");
+        std::string s((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+        const auto close = s.rfind(')');
+        const bool zombie = close != std::string::npos && close + 2 < s.size() && s[close + 2] == 'Z';
+        if (pid != except && !zombie) out.push_back(pid);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+pid_t find_component(int domain, const std::string& executable) {
+  for (pid_t pid : processes_on_domain(domain)) {
+    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string arg0;
+    std::getline(f, arg0, '\0');
+    if (fs::path(arg0).filename() == executable) return pid;
+  }
+  return -1;
+}
+
+template <class Pred>
+bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return pred();
+}
+
+nlohmann::json read_metrics(const std::string& dir) {
+  std::ifstream f(dir + "/metrics.json");
+  return nlohmann::json::parse(f, nullptr, false);
+}
+
+struct LaunchRun {
+  std::string out;
+  std::unique_ptr<ChildProcess> launcher;
+};
+
+LaunchRun start_rectangle(int domain, const std::string& tag) {
+  LaunchRun r;
+  r.out = (fs::path(::testing::TempDir()) / ("swiftlet_launch_" + tag)).string();
+  fs::remove_all(r.out);
+  fs::create_directories(r.out);
+  r.launcher = std::make_unique<ChildProcess>(
+      std::vector<std::string>{std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
+                               std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/rectangle.yaml", "--realtime",
+                               "--quiet", "--domain", std::to_string(domain), "--out", r.out},
+      std::map<std::string, std::string>{}, r.out + ".log");
+  // Flying: all six processes up and the plant logging for a while.
+  const pid_t self = r.launcher->pid();
+  EXPECT_TRUE(wait_for([&] { return processes_on_domain(domain, self).size() >= 6; }, 30s));
+  std::this_thread::sleep_for(3s);
+  return r;
+}
+
+TEST(Launch, CtrlCStopsEveryProcessAndSaysSo) {
+  LaunchRun r = start_rectangle(124, "sigint");
+  ASSERT_FALSE(r.launcher->poll()) << "the launcher ended before Ctrl-C";
+  ::kill(r.launcher->pid(), SIGINT);
+  ASSERT_TRUE(wait_for([&] { return r.launcher->poll().has_value(); }, 30s));
+  const ExitStatus s = *r.launcher->poll();
+  EXPECT_TRUE(s.exited && s.code == 1) << s.describe();
+  EXPECT_TRUE(wait_for([] { return processes_on_domain(124).empty(); }, 5s)) << "processes left behind";
+  const auto m = read_metrics(r.out);
+  ASSERT_TRUE(m.is_object()) << "no metrics.json in " << r.out;
+  EXPECT_EQ(m["outcome"], "interrupted");
+  EXPECT_GT(m["sim_time_s"].get<double>(), 1.0);
+  EXPECT_TRUE(fs::exists(r.out + "/logs/plant.log"));
+  EXPECT_TRUE(fs::exists(r.out + "/recording.sqlite"));
+}
+
+TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
+  LaunchRun r = start_rectangle(125, "crash");
+  const pid_t guidance = find_component(125, "swiftlet_guidance");
+  ASSERT_GT(guidance, 0);
+  ::kill(guidance, SIGSEGV);  // what a crash looks like from outside
+  ASSERT_TRUE(wait_for([&] { return r.launcher->poll().has_value(); }, 30s));
+  const ExitStatus s = *r.launcher->poll();
+  EXPECT_TRUE(s.exited && s.code == 1) << s.describe();
+  EXPECT_TRUE(wait_for([] { return processes_on_domain(125).empty(); }, 5s)) << "processes left behind";
+  const auto m = read_metrics(r.out);
+  ASSERT_TRUE(m.is_object());
+  EXPECT_EQ(m["outcome"], "aborted");
+  const std::string detail = m["outcome_detail"];
+  EXPECT_NE(detail.find("guidance exited unexpectedly (signal 11"), std::string::npos) << detail;
+}
+
+}  // namespace

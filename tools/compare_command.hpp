@@ -1,0 +1,10 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace swiftlet::tools {
+
+/// `swiftlet compare DIR... [--html FILE] [--expect "A.METRIC < B.METRIC"]...`: the seed's
+/// Table III over runs (tools/report/compare.hpp); exit code 1 when an expectation fails.
+void add_compare_command(CLI::App& app);
+
+}  // namespace swiftlet::tools

@@ -1,0 +1,9 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace swiftlet::tools {
+
+/// `swiftlet export DIR --csv OUTDIR`: one CSV per recorded topic (tools/report/csv_export.hpp).
+void add_export_command(CLI::App& app);
+
+}  // namespace swiftlet::tools
