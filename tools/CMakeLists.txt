@@ -33,3 +33,10 @@ add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp f
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
   swiftlet_guidance swiftlet_warnings)
+
+# The topic tools: `swiftlet topic list|hz|delay|echo` on a running launch.
+add_library(swiftlet_topic STATIC topic/topic_types.cpp topic/echo_yaml.cpp topic/qos_profile.cpp topic/monitor.cpp
+  topic/topic_stats.cpp topic/topic_list.cpp)
+target_link_libraries(swiftlet_topic PUBLIC swiftlet_common PRIVATE swiftlet_warnings)
+target_sources(swiftlet_cli PRIVATE topic_command.cpp)
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_topic)

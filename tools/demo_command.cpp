@@ -10,6 +10,8 @@
 #include "common/time.hpp"
 #include "sim/vehicle_params.hpp"
 #include "tools/attitude_steps.hpp"
+#include "tools/launch/launcher.hpp"
+#include "tools/report/compare.hpp"
 #include "tools/self_path.hpp"
 
 #include <chrono>
@@ -26,6 +28,8 @@ namespace swiftlet::tools {
 namespace {
 
 struct DemoOptions {
+  bool steps = false;           // the attitude-step flight instead of the rectangle comparison
+  std::string scenario = "scenarios/rectangle.yaml";
   std::string sequence = "sequences/attitude_steps.yaml";
   std::string vehicle = "vehicles/bebop.yaml";
   std::string out_dir;
@@ -45,7 +49,37 @@ std::string timestamp() {
   return buf;
 }
 
+// The default demo: the rectangle circuit in real time with bang-bang, then with PID, and the
+// seed's Table III comparison of the two.
+int run_rectangle_demo(const DemoOptions& o) {
+  const std::string out = o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir;
+  std::vector<std::string> dirs;
+  int rc = 0;
+  for (const char* controller : {"bangbang", "pid"}) {
+    launch::LaunchOptions lo;
+    lo.scenario = o.scenario;
+    lo.mode = "realtime";
+    lo.controller = controller;
+    lo.out_dir = out + "/" + controller;
+    lo.domain = o.domain;
+    std::cout << "demo: flying " << o.scenario << " in real time with " << controller << "\n";
+    const int r = launch::run_launch(lo);
+    if (r == params::kParamErrorExitCode) return r;
+    rc = rc ? rc : r;
+    dirs.push_back(lo.out_dir);
+  }
+  std::vector<report::RunMetrics> runs;
+  for (const auto& d : dirs) runs.push_back(report::read_run_metrics(d));
+  const report::CompareTable table = report::compare_runs(runs);
+  std::ofstream(out + "/compare.html") << report::compare_html(table, {}, dirs);
+  std::cout << "\n" << report::compare_markdown(table) << "\n";
+  for (const auto& d : dirs) std::cout << "demo: report " << d << "/report.html\n";
+  std::cout << "demo: comparison " << out << "/compare.html\n";
+  return rc;
+}
+
 int run_demo(const DemoOptions& o) {
+  if (!o.steps) return run_rectangle_demo(o);
   StepSequence seq;
   sim::VehicleParams vehicle;
   try {
@@ -198,7 +232,10 @@ int run_demo(const DemoOptions& o) {
 
 void add_demo_command(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  auto* cmd = app.add_subcommand("demo", "fly the attitude-step demo: plant + INDI attitude loop over DDS");
+  auto* cmd = app.add_subcommand(
+      "demo", "fly the rectangle with bang-bang and PID in real time and compare them (--steps: attitude steps)");
+  cmd->add_flag("--steps", o->steps, "fly attitude steps over the plant and the INDI loop instead");
+  cmd->add_option("--scenario", o->scenario, "scenario of the comparison demo");
   cmd->add_option("--sequence", o->sequence, "attitude-step sequence (YAML)");
   cmd->add_option("--vehicle", o->vehicle, "vehicle parameter file");
   cmd->add_option("--out", o->out_dir, "run directory (default: runs/demo-<time>)");

@@ -6,6 +6,7 @@
 #include "tools/fit_transition_command.hpp"
 #include "tools/plan_command.hpp"
 #include "tools/report_command.hpp"
+#include "tools/topic_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_report_command(app);
   swiftlet::tools::add_export_command(app);
   swiftlet::tools::add_compare_command(app);
+  swiftlet::tools::add_topic_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

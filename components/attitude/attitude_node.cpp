@@ -44,12 +44,14 @@ class AttitudeNode {
       q = s->q_WB();
       stamp_ns = static_cast<std::int64_t>(s->stamp_ns());
       origin_ns = 0;
+      vz_mps_ = s->v_WB_W()[2];
     } else {
       const auto s = state_sub_->latest();
       if (!s) return false;
       q = s->q_WB();
       stamp_ns = static_cast<std::int64_t>(s->stamp_ns());
       origin_ns = s->origin_ns();
+      vz_mps_ = s->v_WB_W()[2];
     }
     if (!is_unit_quaternion(q)) {
       if (stamp_ns != last_bad_attitude_ns_) {
@@ -116,13 +118,23 @@ class AttitudeNode {
       cmd.failsafe(false);
       ctx_.health.set(msg::HEALTH_STARTING, "idle: waiting for guidance/attitude_setpoint");
     } else {
-      const bool stale = ns_to_s(now_ns - last_setpoint_ns_) > p_.setpoint_timeout_s;
-      const AttitudeSetpoint sp = stale ? level_hover_setpoint(q_WB, vehicle_.weight_N()) : setpoint_;
+      const double setpoint_age_s = ns_to_s(now_ns - last_setpoint_ns_);
+      const bool stale = setpoint_age_s > p_.setpoint_timeout_s;
+      const double stale_s = setpoint_age_s - p_.setpoint_timeout_s;
+      const bool descending = stale && stale_s >= p_.failsafe.descend_after_s;
+      AttitudeSetpoint sp = setpoint_;
+      if (stale) {
+        const double cos_tilt = (q_WB * Eigen::Vector3d::UnitZ()).z();
+        sp = level_hover_setpoint(q_WB, failsafe_thrust_N(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
+                                                           vz_mps_, cos_tilt));
+      }
       const IndiOutput out = indi_.update(sp, to_eigen(imu->w_WB_B()), q_WB, dt_s);
       cmd.rotor_speed_radps(to_array(out.rotor_speed_cmd_radps));
       cmd.origin_ns(std::max(stale ? 0 : setpoint_origin_ns_, state_origin_ns));
       cmd.failsafe(stale);
-      if (stale) {
+      if (descending) {
+        ctx_.health.set(msg::HEALTH_FAILSAFE, "setpoints stale: level, descending");
+      } else if (stale) {
         ctx_.health.set(msg::HEALTH_FAILSAFE, "setpoints stale: level at hover thrust");
       } else {
         ctx_.health.set(msg::HEALTH_OK, out.status == IndiStatus::Saturated ? "tracking (rotors saturated)" : "tracking");
@@ -140,6 +152,7 @@ class AttitudeNode {
   std::int64_t last_setpoint_ns_ = -1;
   std::int64_t last_imu_ns_ = -1;
   std::int64_t last_bad_attitude_ns_ = -1;
+  double vz_mps_ = std::nan("");  // m/s, NED vertical velocity of the attitude source
   std::unique_ptr<Subscriber<msg::ImuSample>> imu_sub_;
   std::unique_ptr<Subscriber<msg::AttitudeSetpoint>> setpoint_sub_;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;

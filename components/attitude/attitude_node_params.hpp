@@ -1,4 +1,5 @@
 #pragma once
+#include "components/attitude/failsafe.hpp"
 #include "components/attitude/indi_params.hpp"
 
 #include <string>
@@ -12,6 +13,7 @@ struct AttitudeNodeParams {
   double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
   double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
   std::string vehicle_file = "vehicles/bebop.yaml";    // for the hover thrust and thrust limit
+  FailsafeParams failsafe;
   IndiParams indi;
 
   template <class V>
@@ -23,6 +25,7 @@ struct AttitudeNodeParams {
              "s, a setpoint older than this is stale: fly level at hover thrust");
     v.number("input_timeout_s", input_timeout_s, 0.005, 5.0, "s, IMU or attitude older than this: hold the last command");
     v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass and thrust limit for the failsafe)");
+    v.group("failsafe", failsafe);
     v.group("indi", indi);
   }
 };

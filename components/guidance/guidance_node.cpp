@@ -117,16 +117,52 @@ class GuidanceNode {
       ctx_.log->info("waypoint {} (lap {})", mission_->index(), mission_->lap());
       for (auto& [name, c] : controllers_) c->reset();
     }
+    const double t_s = ns_to_s(static_cast<std::int64_t>(state->stamp_ns()));
     const Waypoint& w = mission_->active();
     Target target;
     target.p_WT = w.p_W;
     target.desired_speed_mps = w.speed_mps;
     target.acceptance_radius_m = w.acceptance_radius_m;
     target.heading_rad = w.heading_rad;
-    Controller& controller = controller_for(w);
+    Controller* chosen = &controller_for(w);
+    if (!state->position_trusted() || landing_) {
+      // Failsafe: stop the leg, hold where the estimate is, land after a while. Trust that
+      // returns before the landing resumes the flightplan; a landing is never undone.
+      if (!holding_) {
+        holding_ = true;
+        hold_since_s_ = t_s;
+        hold_p_W_ = p_WB;
+        hold_yaw_rad_ = GuidanceState::from_quaternion(p_WB, v_WB_W, to_quat(state->q_WB())).yaw_rad;
+        controllers_.at("pid")->reset();
+        ctx_.log->warn("estimate not trusted: holding at ({:.2f}, {:.2f}, {:.2f})", p_WB.x(), p_WB.y(), p_WB.z());
+      }
+      const double held_s = t_s - hold_since_s_;
+      if (held_s >= p_.untrusted.land_after_s && !landing_) {
+        landing_ = true;
+        ctx_.log->warn("estimate not trusted for {:.1f} s: landing", held_s);
+      }
+      target.p_WT = hold_p_W_;
+      target.desired_speed_mps = 0.0;
+      target.heading_rad = hold_yaw_rad_;
+      chosen = controllers_.at("pid").get();
+    } else if (holding_) {
+      holding_ = false;
+      ctx_.log->info("estimate trusted again after {:.2f} s: resuming the flightplan", t_s - hold_since_s_);
+      for (auto& [name, c] : controllers_) c->reset();
+    }
+    Controller& controller = *chosen;
     const GuidanceState gs = GuidanceState::from_quaternion(p_WB, v_WB_W, to_quat(state->q_WB()));
     const auto t_start = std::chrono::steady_clock::now();
-    const GuidanceOutput out = controller.update(gs, target, ns_to_s(static_cast<std::int64_t>(state->stamp_ns())));
+    GuidanceOutput out = controller.update(gs, target, t_s);
+    if (landing_) {
+      // The estimate drifts without mocap, so the landing does not close the loop on it: level,
+      // with the thrust whose drag-limited descent speed is land_rate_mps (W - Cd v).
+      const VehicleParams& v = p_.guidance.vehicle;
+      out.roll_rad = 0.0;
+      out.pitch_rad = 0.0;
+      out.yaw_rad = hold_yaw_rad_;
+      out.thrust_n = std::max(0.0, v.weight_n() - v.drag_coefficient_kgps * p_.untrusted.land_rate_mps);
+    }
     const auto solve_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_start);
 
     const Eigen::Quaterniond q_sp = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()) *
@@ -148,7 +184,7 @@ class GuidanceNode {
     st.stamp_ns(state->stamp_ns());
     st.origin_ns(state->origin_ns());
     st.controller(std::string(controller.name()));
-    st.mode(to_msg(s.mode));
+    st.mode(landing_ ? msg::GUIDANCE_LAND : holding_ ? msg::GUIDANCE_HOLD : to_msg(s.mode));
     st.plan_id(mission_->plan().id);
     st.waypoint_index(static_cast<std::uint32_t>(mission_->index()));
     st.lap(mission_->lap());
@@ -160,11 +196,13 @@ class GuidanceNode {
     st.lateral_angle_rad(bang ? s.lateral_angle_rad : std::nan(""));
     st.evaluations(static_cast<std::uint32_t>(s.evaluations));
     st.solve_time_ns(static_cast<std::uint64_t>(solve_ns.count()));
-    st.reason(std::string(to_string(s.reason)).substr(0, 31));
+    st.reason(landing_ ? "untrusted-landing" : holding_ ? "untrusted-hold" : std::string(to_string(s.reason)).substr(0, 31));
     status_pub_->publish(st);
 
-    if (!state->position_trusted()) {
-      ctx_.health.set(msg::HEALTH_DEGRADED, "estimate not trusted (mocap outage)");
+    if (landing_) {
+      ctx_.health.set(msg::HEALTH_FAILSAFE, "estimate not trusted: landing");
+    } else if (holding_) {
+      ctx_.health.set(msg::HEALTH_FAILSAFE, "estimate not trusted (mocap outage): holding position");
     } else {
       ctx_.health.set(msg::HEALTH_OK, mission_->done() ? "flightplan done: holding the last waypoint" : "flying");
     }
@@ -175,6 +213,11 @@ class GuidanceNode {
   std::map<std::string, std::unique_ptr<Controller>> controllers_;
   std::optional<Flightplan> pending_;
   std::optional<Mission> mission_;
+  bool holding_ = false;
+  bool landing_ = false;
+  double hold_since_s_ = 0.0;
+  double hold_yaw_rad_ = 0.0;
+  Eigen::Vector3d hold_p_W_ = Eigen::Vector3d::Zero();
   std::uint64_t last_state_seq_ = 0;
   bool have_state_ = false;
   std::unique_ptr<Subscriber<msg::StateEstimate>> state_sub_;

@@ -6,6 +6,19 @@
 
 namespace swiftlet::guidance {
 
+/// What guidance does while the estimate is not trusted (a mocap outage): hold the position of
+/// the estimate, then land; resume the flightplan if trust returns before the landing.
+struct UntrustedParams {
+  double land_after_s = 2.0;   // s of holding before landing
+  double land_rate_mps = 0.5;  // m/s, drag-limited descent speed of the open-loop landing
+
+  template <class V>
+  void visit(V& v) {
+    v.number("land_after_s", land_after_s, 0.0, 600.0, "s of position hold on an untrusted estimate before landing");
+    v.number("land_rate_mps", land_rate_mps, 0.05, 5.0, "m/s, landing descent speed");
+  }
+};
+
 /// Parameters of the guidance process: the controllers' plus how the node feeds them.
 struct GuidanceNodeParams {
   double rate_hz = 512.0;                 // Hz, control loop rate
@@ -14,6 +27,7 @@ struct GuidanceNodeParams {
   int vehicle_id = 0;                     // key of the AttitudeSetpoint instance
   int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
   MissionParams mission;
+  UntrustedParams untrusted;
   GuidanceParams guidance;
 
   template <class V>
@@ -25,6 +39,7 @@ struct GuidanceNodeParams {
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,
              "exclusive-ownership strength of guidance/attitude_setpoint (primary 20, standby 10)");
     v.group("mission", mission);
+    v.group("untrusted", untrusted);
     v.group("guidance", guidance);
   }
 };

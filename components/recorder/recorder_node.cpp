@@ -6,6 +6,7 @@
 #include "common/component.hpp"
 #include "components/recorder/recording.hpp"
 
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 
@@ -41,7 +42,8 @@ class RecorderNode {
       if (!name.empty()) add<msg::Health>(topics::health(name), "health");
     }
     ctx.executor.add_periodic("flush", p.flush_hz, [this](std::int64_t) { flush(); });
-    ctx.health.set(msg::HEALTH_OK, "recording to " + p.file);
+    // The file name only: the run directory differs between otherwise identical runs.
+    ctx.health.set(msg::HEALTH_OK, "recording to " + std::filesystem::path(p.file).filename().string());
     ctx.log->info("recording {} topics to {}", readers_.size(), p.file);
   }
   ~RecorderNode() {

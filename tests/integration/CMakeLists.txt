@@ -5,7 +5,7 @@ add_dependencies(test_processes swiftlet_plant swiftlet_attitude_node)
 
 # Plant + INDI attitude loop in real time: hover 5 s under 2 deg error, then a 20 deg pitch step.
 add_test(NAME integration.plant_attitude.hover_pitch_step
-  COMMAND swiftlet_cli demo --check --domain 230
+  COMMAND swiftlet_cli demo --steps --check --domain 230
     --sequence ${CMAKE_CURRENT_SOURCE_DIR}/hover_pitch.yaml
     --out ${CMAKE_BINARY_DIR}/test-runs/hover_pitch_step)
 set_tests_properties(integration.plant_attitude.hover_pitch_step PROPERTIES LABELS integration TIMEOUT 120)
@@ -15,7 +15,7 @@ set(domain_120 231)
 set(domain_10 232)
 foreach(rate 120 10)
   add_test(NAME integration.estimator.hover_${rate}hz
-    COMMAND swiftlet_cli demo --check --estimator --mocap-rate ${rate} --domain ${domain_${rate}}
+    COMMAND swiftlet_cli demo --steps --check --estimator --mocap-rate ${rate} --domain ${domain_${rate}}
       --sequence ${CMAKE_CURRENT_SOURCE_DIR}/hover_estimator.yaml
       --out ${CMAKE_BINARY_DIR}/test-runs/hover_estimator_${rate}hz)
   set_tests_properties(integration.estimator.hover_${rate}hz PROPERTIES LABELS integration TIMEOUT 120)
@@ -79,3 +79,21 @@ swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann
 target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_launch swiftlet_cli)
+
+# The topic tools: YAML printer and profile inference, then list/hz/delay/echo on a real
+# launch (domains 126-129).
+swiftlet_gtest(test_topic_tools SOURCES test_topic_tools.cpp LIBS swiftlet_topic)
+target_compile_definitions(test_topic_tools PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_topic_tools swiftlet_cli)
+
+# Failsafes with expectations on what the vehicle does (domains 133-135): a mocap outage that
+# ends in a landing, one that ends in time to resume, and guidance killed in flight (real time).
+set(domain 132)
+foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints)
+  math(EXPR domain "${domain} + 1")
+  add_test(NAME scenario.${failsafe}
+    COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/${failsafe}.yaml --quiet --domain ${domain}
+      --out ${CMAKE_BINARY_DIR}/test-runs/failsafe/${failsafe})
+  set_tests_properties(scenario.${failsafe} PROPERTIES LABELS scenario TIMEOUT 300)
+endforeach()

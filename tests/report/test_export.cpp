@@ -120,7 +120,7 @@ TEST(Export, HeadersAndRowsOfEveryType) {
             "rotor_speed_radps_3,on_ground,touchdown_speed_mps");
   ASSERT_EQ(truth.rows.size(), 1u);
   EXPECT_EQ(joined(truth.rows[0]),
-            "11,10,1,0.10000000000000001,-2,2.9999999999999999e-20,1,2,3,4,5,6,1,0,0,0,7,8,9,1,2,3,4,1,nan");
+            "11,10,1,0.10000000000000001,-2,3.0000000000000003e-20,1,2,3,4,5,6,1,0,0,0,7,8,9,1,2,3,4,1,nan");
 
   EXPECT_EQ(joined(table(t, "sensors_imu.csv").header), "recv_ns,stamp_ns,seq,w_WB_B_0,w_WB_B_1,w_WB_B_2,f_B_0,f_B_1,f_B_2");
   EXPECT_EQ(joined(table(t, "sensors_imu.csv").rows[0]), "11,10,0,0.5,0,0,0,0,-9.8100000000000005");

@@ -281,7 +281,11 @@ void Launcher::tick(std::int64_t now_ns) {
     done_at_ns_ = now_ns;
     event("flightplan-done", "after " + std::to_string(t) + " s");
   }
-  if (done_at_ns_ >= 0 && ns_to_s(now_ns - done_at_ns_) >= s_.settle_s) {
+  if (s_.end == "duration" && t >= s_.timeout_s) {
+    end("completed", "");
+    return;
+  }
+  if (s_.end == "flightplan" && done_at_ns_ >= 0 && ns_to_s(now_ns - done_at_ns_) >= s_.settle_s) {
     end("completed", "");
     return;
   }

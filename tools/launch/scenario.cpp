@@ -89,7 +89,7 @@ Scenario load_scenario(const std::string& path) {
     throw ParamError(path + ": not valid YAML: " + e.what());
   }
   only_keys(root,
-            {"description", "vehicle", "mode", "seed", "controller", "flightplan", "timeout_s", "settle_s",
+            {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
              "crash_speed_mps", "arena", "components", "faults", "expect"},
             path);
   Scenario s;
@@ -102,6 +102,7 @@ Scenario load_scenario(const std::string& path) {
   s.controller = choice(root, "controller", path, {"bangbang", "bangbang-comp", "pid"}, s.controller);
   s.flightplan = get<std::string>(root, "flightplan", path, "a file path", "");
   if (s.flightplan.empty()) throw ParamError(path + ": key 'flightplan' is required (a file in deploy/flightplans/)");
+  s.end = choice(root, "end", path, {"flightplan", "duration"}, s.end);
   s.timeout_s = number(root, "timeout_s", path, 0.1, 86400.0, s.timeout_s);
   s.settle_s = number(root, "settle_s", path, 0.0, 600.0, s.settle_s);
   s.crash_speed_mps = number(root, "crash_speed_mps", path, 0.1, 100.0, s.crash_speed_mps);
@@ -154,7 +155,7 @@ Scenario load_scenario(const std::string& path) {
       }
       if (f.kind.empty()) throw ParamError(where + ": needs one of kill, stop, start, restart: COMPONENT");
       if (!names.count(f.component)) throw ParamError(where + ": no component named '" + f.component + "'");
-      f.restart_after_s = number(faults[i], "restart_after_s", where, 0.0, 86400.0, -1.0);
+      if (faults[i]["restart_after_s"]) f.restart_after_s = number(faults[i], "restart_after_s", where, 0.0, 86400.0, 0.0);
       s.faults.push_back(f);
     }
   }

@@ -40,7 +40,8 @@ struct Scenario {
   std::uint64_t seed = 1;
   std::string controller = "bangbang"; // bangbang | bangbang-comp | pid
   std::string flightplan;              // flightplan file
-  double timeout_s = 30.0;             // s, the run ends as "timeout" after this
+  std::string end = "flightplan";      // flightplan: done + settle_s completes the run; duration: timeout_s does
+  double timeout_s = 30.0;             // s, the run ends as "timeout" after this (end: flightplan)
   double settle_s = 1.0;               // s, recorded after the flightplan is done
   double crash_speed_mps = 3.0;        // m/s, a ground contact faster than this is a crash
   double arena_min[3] = {-50, -50, -30};  // m, NED box the vehicle must stay in

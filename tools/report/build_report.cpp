@@ -453,7 +453,7 @@ ReportResult build_report(const std::string& run_dir, const json& metrics, const
     fs::remove(plot_dir + "/" + p.file, ec);
     const std::string stem = p.file.substr(0, p.file.rfind('.'));
     const std::string script = "data/" + stem + ".gp";
-    write_file(plot_dir + "/" + script, "set terminal pngcairo size 1000,700 font 'sans,10'\nset output " +
+    write_file(plot_dir + "/" + script, "set terminal pngcairo noenhanced size 1000,700 font 'sans,10'\nset output " +
                                             gp_quote(p.file) + "\n" + p.script);
     const std::string why = run_gnuplot(options, plot_dir, script, log);
     if (why.empty() && fs::exists(plot_dir + "/" + p.file) && fs::file_size(plot_dir + "/" + p.file) > 0) {

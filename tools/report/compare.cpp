@@ -28,8 +28,7 @@ std::string fixed(double x, int digits) {
 
 std::string cell_text(const std::optional<Cell>& c) {
   if (!c) return "";
-  if (c->n == 0) return "- (n=0)";
-  std::string s = fixed(c->mean, 2) + " (n=" + std::to_string(c->n);
+  std::string s = (c->n ? fixed(c->mean, 2) : std::string("-")) + " (n=" + std::to_string(c->n);
   if (c->missing) s += ", " + std::to_string(c->missing) + " without";
   return s + ")";
 }

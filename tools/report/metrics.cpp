@@ -206,6 +206,7 @@ json compute_metrics(const RunData& run) {
     if (std::isfinite(s.msg.touchdown_speed_mps())) max_touchdown = std::max(max_touchdown, s.msg.touchdown_speed_mps());
   }
   m["max_touchdown_speed_mps"] = max_touchdown;
+  m["final_position_m"] = run.truth.empty() ? json(nullptr) : json(run.truth.back().msg.p_WB());
   return m;
 }
 

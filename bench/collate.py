@@ -1,0 +1,294 @@
+#!/usr/bin/env python3
+"""Collates one bench/run work directory into a Markdown table (stdout) and a results JSON.
+
+    collate.py WORK_DIR OUT.json COMMAND RT_SCENARIO LS_SCENARIO
+
+Every figure comes with the anchor it is compared to in the same run, as a ratio. Nothing here
+asserts a timing: the aims are printed next to the figures as "met"/"missed" notes only."""
+import datetime
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+
+work, out_path, command, rt_scenario, ls_scenario = sys.argv[1:6]
+BUDGET_NS = 1.95e6  # 512 Hz loop period (1/512 s = 1.953 ms), the seed's budget for one solve
+
+
+def load(name, default=None):
+    try:
+        with open(os.path.join(work, name)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return default
+
+
+def fmt(v, digits=1):
+    if v is None or (isinstance(v, float) and v != v):
+        return "n/a"
+    if abs(v) >= 100:
+        return f"{v:.0f}"
+    return f"{v:.{digits}f}"
+
+
+def machine():
+    model = "?"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"nproc": os.cpu_count(), "cpu": model, "kernel": platform.release(),
+            "load_avg_at_end": os.getloadavg()}
+
+
+res = {"date": datetime.date.today().isoformat(), "time": datetime.datetime.now().isoformat(timespec="seconds"),
+       "command": command, "machine": machine()}
+lines = []
+P = lines.append
+
+# 1. Solve time ------------------------------------------------------------------------------------
+gb = {}
+for b in ("bench_guidance", "bench_plant_indi", "bench_estimator"):
+    d = load(f"{b}.json", {"benchmarks": []})
+    for x in d["benchmarks"]:
+        if x.get("run_type") != "aggregate":
+            continue
+        name = x["run_name"].removeprefix("BM_")
+        e = gb.setdefault(name, {"repetitions": x["repetitions"]})
+        e[x["aggregate_name"] + "_ns"] = x["real_time"]
+        e[x["aggregate_name"] + "_cpu_ns"] = x["cpu_time"]
+        if "evaluations" in x and x["aggregate_name"] == "mean":
+            e["evaluations"] = x["evaluations"]
+p99 = load("p99.json", {})
+res["solve"] = {"google_benchmark": gb, "per_call": p99}
+prod = gb.get("FullSolveClosedForm", {})
+bis = gb.get("FullSolveBisectionBaseline", {})
+P("## 1. Solve time (ns; mean/median: Google Benchmark over repetitions, wall time; p99: per-call timing, "
+  f"{p99.get('clock_overhead', {}).get('calls', '?')} single calls, clock overhead included)")
+P("")
+P("| case | mean | median | p99 (per call) | evaluations | anchor | ratio |")
+P("|---|---|---|---|---|---|---|")
+ratios = {}
+rows = [("FullSolveClosedForm", "full solve, production closed form"),
+        ("FullSolveBisectionBaseline", "full solve, seed Algorithm 1 bisection"),
+        ("FullSolveCompensated", "full solve + transition compensation"),
+        ("BangBangControllerUpdate", "bang-bang controller update (solve + outputs)"),
+        ("PidUpdate", "PID update"),
+        ("IndiUpdate", "INDI update"),
+        ("PlantStepRk4", "plant RK4 step"),
+        ("EstimatorUpdate", "estimator update (IMU predict, mocap every 4th)")]
+for key, label in rows:
+    g = gb.get(key)
+    if not g:
+        continue
+    med = g.get("median_ns")
+    pc = p99.get(key, {})
+    ev = g.get("evaluations")
+    budget = BUDGET_NS / med if med else None
+    ratios[key] = {"budget_over_median": budget}
+    P(f"| {label} | {fmt(g.get('mean_ns'))} | {fmt(med)} | {fmt(pc.get('p99_ns'))} | "
+      f"{fmt(ev, 0) if ev is not None else ''} | 1.95 ms budget | {fmt(budget, 0)}x |")
+    if key == "FullSolveClosedForm" and bis.get("median_ns"):
+        r = bis["median_ns"] / med
+        ratios[key]["bisection_over_production"] = r
+        P(f"| (same) | | | | | bisection baseline median | {fmt(r, 1)}x faster |")
+co = p99.get("clock_overhead", {})
+P(f"| steady_clock pair (per-call overhead) | {fmt(co.get('mean_ns'))} | {fmt(co.get('median_ns'))} | "
+  f"{fmt(co.get('p99_ns'))} | | | |")
+res["solve"]["ratios"] = ratios
+pm = prod.get("median_ns")
+aims = []
+if pm:
+    aims.append(("full solve median <= 1 us", f"{fmt(pm)} ns", pm <= 1000))
+    aims.append((">= 100x faster than 1.95 ms", f"{fmt(BUDGET_NS / pm, 0)}x", BUDGET_NS / pm >= 100))
+
+# 2. One DDS hop ------------------------------------------------------------------------------------
+P("")
+P("## 2. One DDS hop (us, one way, StateEstimate at 512 Hz, sensor profile, two processes)")
+P("")
+
+
+def ddsperf(path):
+    rows = []
+    try:
+        for line in open(path):
+            m = re.search(r"size (\d+) mean ([0-9.]+)us min ([0-9.]+)us 50% ([0-9.]+)us 90% ([0-9.]+)us "
+                          r"99% ([0-9.]+)us max ([0-9.]+)us cnt (\d+)", line)
+            if m:
+                rows.append({"mean": float(m[2]), "p50": float(m[4]), "p99": float(m[6]), "max": float(m[7]),
+                             "cnt": int(m[8])})
+    except OSError:
+        return None
+    rows = [r for r in rows if r["cnt"] > 0]
+    if not rows:
+        return None
+    return {"intervals": len(rows), "roundtrips": sum(r["cnt"] for r in rows),
+            "rtt_p50_us": statistics.median(r["p50"] for r in rows),
+            "rtt_p99_us": max(r["p99"] for r in rows), "rtt_max_us": max(r["max"] for r in rows),
+            "per_second": rows}
+
+
+cy = ddsperf(os.path.join(work, "ddsperf_ping.txt"))
+hops = {"default": load("hop_default.json"), "udpv4": load("hop_udp.json"), "cyclone_ddsperf": cy}
+res["dds_hop"] = hops
+cy_oneway = cy["rtt_p50_us"] / 2 if cy else None
+P("| path | samples | lost | p50 | p99 | max | anchor | ratio p50 / anchor |")
+P("|---|---|---|---|---|---|---|---|")
+for key, label in (("default", "swiftlet, Fast DDS default transports (SHM / data sharing)"),
+                   ("udpv4", "swiftlet, Fast DDS UDPv4 loopback only (bench/qos_udp.xml)")):
+    h = hops[key]
+    if not h:
+        P(f"| {label} | failed | | | | | | |")
+        continue
+    r = h["p50_us"] / cy_oneway if cy_oneway else None
+    h["ratio_p50_over_cyclone_oneway"] = r
+    P(f"| {label} | {h['samples']} | {h['lost']} | {fmt(h['p50_us'])} | {fmt(h['p99_us'])} | {fmt(h['max_us'])} | "
+      f"Cyclone one-way p50 {fmt(cy_oneway)} | {fmt(r, 2)}x |")
+if cy:
+    P(f"| Cyclone DDS ddsperf ping/pong, 168 B, 512 Hz, round trip / 2 | {cy['roundtrips']} | | "
+      f"{fmt(cy['rtt_p50_us'] / 2)} | {fmt(cy['rtt_p99_us'] / 2)} | {fmt(cy['rtt_max_us'] / 2)} | (anchor) | 1.00x |")
+    P("")
+    P(f"ddsperf reports per-second percentiles: p50 is the median of {cy['intervals']} per-second round-trip p50s, "
+      "p99 and max the largest per-second values; all halved for one way.")
+else:
+    P("| Cyclone DDS ddsperf | not run (install cyclonedds-tools) | | | | | | |")
+if hops["default"] and cy_oneway:
+    aims.append(("DDS hop p50 no slower than Cyclone one-way", f"{fmt(hops['default']['ratio_p50_over_cyclone_oneway'], 2)}x",
+                 hops["default"]["ratio_p50_over_cyclone_oneway"] <= 1.0))
+
+
+# 3/4. Launches ---------------------------------------------------------------------------------
+def procs_table(procs):
+    P("| process | CPU % (user + sys) | user % | sys % | RSS MB (peak) | threads | ctx switches vol / invol |")
+    P("|---|---|---|---|---|---|---|")
+    for p in procs or []:
+        P(f"| {p['name']} | {fmt(p['cpu_pct'])} | {fmt(p['user_pct'])} | {fmt(p['sys_pct'])} | "
+          f"{fmt(p['rss_mb'])} ({fmt(p['peak_rss_mb'])}) | {p['threads']} | {p['vcsw']} / {p['ivcsw']} |")
+    if procs:
+        tot = sum(p["cpu_pct"] for p in procs)
+        P(f"| **all** | {fmt(tot)} of {os.cpu_count() * 100} | {fmt(sum(p['user_pct'] for p in procs))} | "
+          f"{fmt(sum(p['sys_pct'] for p in procs))} | {fmt(sum(p['rss_mb'] for p in procs))} | | |")
+
+
+def run_info(prefix):
+    m = load(f"{prefix}/metrics.json", {})
+    try:
+        rc = int(open(os.path.join(work, f"{prefix}.rc")).read().strip())
+    except (OSError, ValueError):
+        rc = None
+    return m, rc, load(f"{prefix}_procs.json", []), load(f"{prefix}_probe.json", {})
+
+
+m, rc, procs, probe = run_info("rt")
+e2e = m.get("e2e_latency_us", {})
+res["end_to_end"] = {"scenario": rt_scenario, "mode": "realtime, periodic (polling) loops", "launcher_rc": rc,
+                     "outcome": m.get("outcome"), "e2e_latency_us": e2e,
+                     "topics": m.get("topics"), "processes": procs, "health": probe.get("health")}
+P("")
+P(f"## 3. End to end, real time: `{rt_scenario}` (outcome {m.get('outcome', 'n/a')}, launcher exit {rc})")
+P("")
+P("Loops are periodic (each process polls its newest inputs at its own rate); an event-driven mode "
+  "(run on input arrival) does not exist yet, so the event-driven aims below are compared with the periodic figures.")
+P("")
+P("| figure | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")
+P("|---|---|---|---|---|---|---|")
+if e2e:
+    r50 = e2e.get("p50", float("nan")) / 150.0
+    r99 = e2e.get("p99", float("nan")) / 500.0
+    P(f"| mocap sample -> motor command that used it (us), periodic | {fmt(e2e.get('p50'))} | {fmt(e2e.get('p99'))} | "
+      f"{fmt(e2e.get('max'))} | {e2e.get('count', e2e.get('n', ''))} | p50 150, p99 500 | {fmt(r50, 2)}x, {fmt(r99, 2)}x |")
+    res["end_to_end"]["ratio_p50_over_aim"] = r50
+    res["end_to_end"]["ratio_p99_over_aim"] = r99
+    aims.append(("e2e p50 <= 150 us (event-driven; measured periodic)", f"{fmt(e2e.get('p50'))} us", e2e.get("p50", 1e9) <= 150))
+    aims.append(("e2e p99 <= 500 us (event-driven; measured periodic)", f"{fmt(e2e.get('p99'))} us", e2e.get("p99", 1e9) <= 500))
+for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
+    tm = (m.get("topics") or {}).get(t)
+    if tm and isinstance(tm.get("latency_us"), dict):
+        lu = tm["latency_us"]
+        P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {fmt(lu.get('p50'))} | "
+          f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
+P("")
+P("Loops, from each process's last `Health` in the recording:")
+P("")
+P("| process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) |")
+P("|---|---|---|---|---|---|---|")
+loop_ok = True
+for name, h in sorted((probe.get("health") or {}).items()):
+    for lp in h.get("loops", []):
+        tgt, ach, err = lp["target_hz"], lp["achieved_hz"], lp["period_error_p99_us"]
+        P(f"| {name} | {lp['name']} | {fmt(tgt)} | {fmt(ach)} | {fmt(ach / tgt if tgt else None, 3)} | {fmt(err)} | "
+          f"{fmt(err / 200.0, 2)}x |")
+        if tgt >= 500 and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
+            loop_ok = False
+aims.append(("512 Hz loops with p99 period error < 200 us", "see loops table", loop_ok))
+P("")
+P("Processes (sampled from /proc every 0.25 s while the run lasted):")
+P("")
+procs_table(procs)
+
+m, rc, procs, probe = run_info("ls")
+sim_t, wall_t = m.get("sim_time_s"), m.get("wall_time_s")
+rtf = sim_t / wall_t if sim_t and wall_t else None
+steady = None
+try:
+    pts = [tuple(map(float, l.split())) for l in open(os.path.join(work, "ls_progress.txt")) if l.strip()]
+    pts = [p for p in pts if p[1] > 0]
+    if len(pts) >= 2 and pts[-1][0] > pts[0][0]:
+        steady = {"rtf": (pts[-1][1] - pts[0][1]) / (pts[-1][0] - pts[0][0]), "from_sim_s": pts[0][1],
+                  "to_sim_s": pts[-1][1], "wall_s": pts[-1][0] - pts[0][0], "points": len(pts)}
+except OSError:
+    pass
+truth = probe.get("truth", {})
+res["lockstep"] = {"scenario": ls_scenario, "launcher_rc": rc, "outcome": m.get("outcome"), "sim_time_s": sim_t,
+                   "wall_time_s": wall_t, "rtf": rtf, "steady": steady, "truth": truth, "processes": procs,
+                   "health": probe.get("health")}
+P("")
+P(f"## 4. Lockstep real-time factor: `{ls_scenario}` (outcome {m.get('outcome', 'n/a')}, launcher exit {rc})")
+P("")
+P("| figure | value | anchor | ratio |")
+P("|---|---|---|---|")
+if rtf:
+    P(f"| sim_time_s / wall_time_s (metrics.json; wall includes start-up, discovery, shutdown) | "
+      f"{fmt(sim_t, 2)} s / {fmt(wall_t, 2)} s | 1.0 (real time); aim 20x | {fmt(rtf, 2)}x; {fmt(rtf / 20, 2)} of aim |")
+if steady:
+    P(f"| steady state: sim time advanced / wall time between the launcher's progress lines "
+      f"(t {fmt(steady['from_sim_s'], 2)} to {fmt(steady['to_sim_s'], 2)} s) | {fmt(steady['wall_s'], 2)} s wall | "
+      f"1.0; aim 20x | {fmt(steady['rtf'], 2)}x; {fmt(steady['rtf'] / 20, 2)} of aim |")
+if truth.get("count"):
+    ticks = truth["count"]
+    per_tick = (steady["wall_s"] / ((steady["to_sim_s"] - steady["from_sim_s"]) * 512)) * 1e6 if steady else None
+    P(f"| sim/truth samples recorded | {ticks} over {fmt((truth['last_stamp_ns'] - truth['first_stamp_ns']) * 1e-9, 2)} s sim | | "
+      f"{fmt(per_tick)} us wall per 1/512 s of sim (steady) |")
+best = steady["rtf"] if steady else rtf
+if best:
+    aims.append(("lockstep >= 20x real time", f"{fmt(best, 2)}x (steady)", best >= 20))
+P("")
+P("Processes during the lockstep run:")
+P("")
+procs_table(procs)
+
+P("")
+P("## Aims")
+P("")
+P("| aim | measured | |")
+P("|---|---|---|")
+for a, v, ok in aims:
+    P(f"| {a} | {v} | {'met' if ok else 'missed'} |")
+res["aims"] = [{"aim": a, "measured": v, "met": bool(ok)} for a, v, ok in aims]
+mc = res["machine"]
+P("")
+P(f"Machine: {mc['nproc']} CPUs, {mc['cpu']}, Linux {mc['kernel']}; load average at the end "
+  f"{', '.join(f'{x:.2f}' for x in mc['load_avg_at_end'])}. Date {res['time']}. Command: `{command}`.")
+table = "\n".join(lines)
+res["table_markdown"] = table
+print(table)
+os.makedirs(os.path.dirname(out_path), exist_ok=True)
+with open(out_path, "w") as f:
+    json.dump(res, f, indent=2)
+print(f"\n(written {out_path})", file=sys.stderr)

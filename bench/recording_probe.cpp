@@ -1,0 +1,81 @@
+// Reads what bench/run needs from a run's recording.sqlite and prints it as JSON:
+//   health: per "<name>/health" topic, the last Health report (state and each loop's target and
+//           achieved rate and p99 period error) and how many reports there were;
+//   truth:  count and first/last stamp_ns and recv_ns of sim/truth (sim time span of the run);
+//   topics: sample count per topic.
+//
+//   recording_probe DIR/recording.sqlite
+
+#include "common/cdr.hpp"
+#include "common/messages.hpp"
+#include "components/recorder/recording.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <string>
+
+using namespace swiftlet;
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::cerr << "usage: recording_probe RECORDING.sqlite\n";
+    return 2;
+  }
+  try {
+    const recorder::Recording rec(argv[1], recorder::Recording::Mode::ReadOnly);
+    nlohmann::json out = {{"health", nlohmann::json::object()}, {"topics", nlohmann::json::object()}};
+    const std::string suffix = "/health";
+    for (const auto& [topic, type] : rec.topics()) {
+      out["topics"][topic] = rec.count(topic);
+      if (topic.size() <= suffix.size() || topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        continue;
+      }
+      msg::Health last;
+      std::int64_t last_stamp = 0;
+      std::uint64_t n = 0, bad = 0;
+      rec.for_each(topic, [&](const recorder::RawSample& s) {
+        msg::Health h;
+        if (!deserialize(s.data, h)) {
+          ++bad;
+          return;
+        }
+        ++n;
+        last = h;
+        last_stamp = s.stamp_ns;
+      });
+      nlohmann::json loops = nlohmann::json::array();
+      for (const auto& l : last.loops()) {
+        loops.push_back({{"name", std::string(l.name().c_str())},
+                         {"target_hz", l.target_hz()},
+                         {"achieved_hz", l.achieved_hz()},
+                         {"period_error_p99_us", l.period_error_p99_us()}});
+      }
+      out["health"][topic.substr(0, topic.size() - suffix.size())] = {
+          {"reports", n}, {"undecodable", bad}, {"state", int(last.state())}, {"detail", std::string(last.detail().c_str())},
+          {"stamp_ns", last_stamp}, {"loops", loops}};
+    }
+    nlohmann::json truth = {{"count", 0}};
+    std::uint64_t n = 0;
+    std::int64_t fs = 0, ls = 0, fr = 0, lr = 0;
+    rec.for_each(topics::kTruth, [&](const recorder::RawSample& s) {
+      if (n == 0) {
+        fs = s.stamp_ns;
+        fr = s.recv_ns;
+      }
+      ls = s.stamp_ns;
+      lr = s.recv_ns;
+      ++n;
+    });
+    if (n > 0) {
+      truth = {{"count", n}, {"first_stamp_ns", fs}, {"last_stamp_ns", ls}, {"first_recv_ns", fr}, {"last_recv_ns", lr}};
+    }
+    out["truth"] = truth;
+    out["meta"] = rec.meta();
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "recording_probe: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,23 @@
+# Failsafe: guidance is killed while the vehicle hovers at its target. The attitude loop sees its
+# setpoints go stale, levels at hover thrust for 1 s, then descends at 0.5 m/s and lands.
+# Killing a process needs real time (a lockstep participant cannot leave).
+description: guidance killed in flight; the attitude loop levels, hovers, descends and lands
+mode: realtime
+flightplan: flightplans/forward.yaml
+controller: pid
+end: duration
+timeout_s: 12
+crash_speed_mps: 1.0
+arena: {min: [-6, -6, -4], max: [6, 6, 0.5]}
+components:
+  plant: {}
+  mocap: {params: params/mocap.yaml}
+  estimator: {params: params/estimator.yaml}
+  guidance: {params: params/guidance_indoor.yaml}
+  attitude: {}
+faults:
+  - {at_s: 6.0, kill: guidance}
+expect:
+  outcome: completed
+  max_touchdown_speed_mps: {max: 1.0}
+  final_position_m[2]: {min: -0.1}

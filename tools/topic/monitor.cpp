@@ -1,0 +1,47 @@
+#include "tools/topic/monitor.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+namespace swiftlet::tools {
+
+namespace dds = eprosima::fastdds::dds;
+
+MonitorParticipant::MonitorParticipant(int domain, const std::string& qos_file, dds::DomainParticipantListener* listener)
+    : profiles_(load_named_profiles(qos_file)) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos pqos;
+  if (factory->get_participant_qos_from_profile("swiftlet_participant", pqos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error(qos_file + ": participant profile 'swiftlet_participant' is missing");
+  }
+  pqos.name("swiftlet-topic");
+  participant_ = factory->create_participant(domain, pqos, listener,
+                                             listener ? dds::StatusMask::all() : dds::StatusMask::none());
+  if (!participant_) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain));
+}
+
+MonitorParticipant::~MonitorParticipant() {
+  if (!participant_) return;
+  participant_->set_listener(nullptr);
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  // Best effort: the writer never waits for, resends to or tracks acknowledgements of this
+  // reader, so watching a topic costs its publisher one more send per sample and nothing else.
+  qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 64;  // room for a burst while the listener thread is busy
+  qos.resource_limits().max_samples = 64;
+  qos.resource_limits().max_instances = 8;
+  qos.resource_limits().max_samples_per_instance = 64;
+  // Infinite deadline and liveliness lease (the defaults) request nothing, so every writer's
+  // offer satisfies them. Ownership kind is the one policy that must be equal on both sides.
+  qos.ownership().kind = exclusive_ownership ? dds::EXCLUSIVE_OWNERSHIP_QOS : dds::SHARED_OWNERSHIP_QOS;
+  return qos;
+}
+
+}  // namespace swiftlet::tools

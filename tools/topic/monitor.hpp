@@ -1,0 +1,114 @@
+#pragma once
+// A participant for the topic tools and a typed reader that watches a topic without disturbing
+// its writers: best effort, volatile, keep last, no deadline, and the ownership kind of the
+// topic's profile (exclusive ownership must match for a reader to match at all).
+
+#include "common/messages.hpp"
+#include "tools/topic/qos_profile.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <atomic>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swiftlet::tools {
+
+/// The topic tools' DomainParticipant ("swiftlet-topic"), with swiftlet's participant profile so
+/// it discovers and is forgotten as fast as the components.
+class MonitorParticipant {
+ public:
+  /// Throws std::runtime_error when the QoS file or the participant cannot be set up.
+  MonitorParticipant(int domain, const std::string& qos_file,
+                     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+  ~MonitorParticipant();
+  MonitorParticipant(const MonitorParticipant&) = delete;
+  MonitorParticipant& operator=(const MonitorParticipant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  /// swiftlet's profiles as read from the QoS file (for profile inference).
+  const std::vector<NamedProfile>& profiles() const { return profiles_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  std::vector<NamedProfile> profiles_;
+};
+
+/// The monitoring reader QoS: see the file comment.
+eprosima::fastdds::dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership);
+
+/// Calls on_sample(sample, info) on the DDS listener thread for every valid sample of T on topic.
+/// The callback must be quick: it runs where the next samples wait.
+template <class T>
+class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using Callback = std::function<void(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
+
+  MonitorReader(MonitorParticipant& participant, const std::string& topic, bool exclusive_ownership, Callback cb)
+      : participant_(participant.get()), callback_(std::move(cb)) {
+    namespace dds = eprosima::fastdds::dds;
+    dds::TypeSupport type(new typename TypeSupportOf<T>::type());
+    type->setName(TypeSupportOf<T>::name);
+    if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(std::string("cannot register type ") + TypeSupportOf<T>::name);
+    }
+    topic_ = participant_->create_topic(topic, TypeSupportOf<T>::name, dds::TOPIC_QOS_DEFAULT);
+    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    if (!topic_ || !subscriber_) throw std::runtime_error("cannot create topic '" + topic + "'");
+    reader_ = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership), this);
+    if (!reader_) throw std::runtime_error("cannot create a reader on '" + topic + "'");
+  }
+
+  ~MonitorReader() override {
+    if (reader_) {
+      reader_->set_listener(nullptr);
+      subscriber_->delete_datareader(reader_);
+    }
+    if (subscriber_) participant_->delete_subscriber(subscriber_);
+    if (topic_) participant_->delete_topic(topic_);
+  }
+  MonitorReader(const MonitorReader&) = delete;
+  MonitorReader& operator=(const MonitorReader&) = delete;
+
+  /// Writers matched now.
+  int matched_writers() const { return matched_.load(); }
+  /// Writers seen whose QoS this reader cannot match (a profile this tool does not expect).
+  int incompatible() const { return incompatible_.load(); }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) callback_(sample_, info);
+    }
+  }
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+    matched_.store(status.current_count);
+  }
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+                                     const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override {
+    incompatible_.store(status.total_count);
+  }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_;
+  Callback callback_;
+  eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  T sample_;  // reused: the listener thread is the only one that takes
+  std::atomic<int> matched_{0};
+  std::atomic<int> incompatible_{0};
+};
+
+}  // namespace swiftlet::tools

@@ -1,0 +1,10 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace swiftlet::tools {
+
+/// `swiftlet topic list|hz|delay|echo ...`: look at the topics of a running launch (README.md,
+/// "Topic tools").
+void add_topic_command(CLI::App& app);
+
+}  // namespace swiftlet::tools
