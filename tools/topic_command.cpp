@@ -60,6 +60,8 @@ const KnownTopic& require_topic(const std::string& topic) {
 
 // Command topics use exclusive ownership; a shared-ownership reader would not match them.
 bool exclusive_ownership(const KnownTopic& t) { return t.profile == "command"; }
+// State topics (the flightplan) are published on change and kept by their writers for late joiners.
+bool late_joiner(const KnownTopic& t) { return t.profile == "state"; }
 
 std::int64_t monotonic_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -170,7 +172,7 @@ int run_hz(const TopicOptions& o) {
     using T = typename decltype(tag)::type;
     std::mutex mutex;
     HzStats stats(o.window_s);
-    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t),
+    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t), late_joiner(t),
                             [&](const T& s, const dds::SampleInfo& info) {
                               const std::int64_t now = monotonic_ns();
                               std::lock_guard lock(mutex);
@@ -200,7 +202,7 @@ int run_delay(const TopicOptions& o) {
     constexpr bool has_origin = requires(const T& s) { s.origin_ns(); };
     std::mutex mutex;
     DelayStats stats(o.window_s, has_origin);
-    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t),
+    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t), late_joiner(t),
                             [&](const T& s, const dds::SampleInfo&) {
                               const std::int64_t now = realtime_ns();
                               std::optional<std::int64_t> origin;
@@ -238,7 +240,7 @@ int run_echo(const TopicOptions& o) {
     constexpr std::size_t kMaxQueued = 1024;
     std::deque<std::string> queue;
     std::uint64_t skipped = 0;
-    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t), [&](const T& s, const dds::SampleInfo&) {
+    MonitorReader<T> reader(participant, o.topic, exclusive_ownership(t), late_joiner(t), [&](const T& s, const dds::SampleInfo&) {
       std::string text = to_yaml(s);
       {
         std::lock_guard lock(stop.mutex);

@@ -163,7 +163,13 @@ TEST(TopicProfiles, MonitorReaderRequestsNothingAWriterMustOffer) {
     const QosSignature s = signature_of(q.reliability(), q.durability(), q.ownership(), q.deadline());
     EXPECT_EQ(s, sig(false, false, exclusive));
     EXPECT_EQ(q.liveliness().lease_duration, eprosima::fastrtps::c_TimeInfinite);
+    // A keyed topic (AttitudeSetpoint) needs room for instances within max_samples.
+    EXPECT_GE(q.resource_limits().max_samples,
+              q.resource_limits().max_instances * q.resource_limits().max_samples_per_instance);
   }
+  const dds::DataReaderQos state = monitor_reader_qos(false, true);
+  EXPECT_EQ(state.reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(state.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
 }
 
 TEST(TopicProfiles, TableGroupsEndpointsByTopic) {
@@ -347,6 +353,16 @@ TEST(TopicTools, EveryVerbOnARunningLaunch) {
   EXPECT_NE(echo.output.find("\ncontroller: \"bangbang\"\n"), std::string::npos) << echo.output;
   EXPECT_TRUE(std::regex_search(echo.output, std::regex("\nmode: GUIDANCE_[A-Z]+\n"))) << echo.output;
   EXPECT_NE(echo.output.find("\n---\n"), std::string::npos) << echo.output;
+
+  // A command topic: keyed, exclusive ownership; the monitor reader must still match.
+  const auto setpoint = run_tool({"topic", "hz", "guidance/attitude_setpoint", "--count", "1", "--domain", d}, "setpoint");
+  EXPECT_TRUE(setpoint.status.exited && setpoint.status.code == 0) << setpoint.status.describe() << setpoint.output;
+  EXPECT_TRUE(std::regex_search(setpoint.output, std::regex("guidance/attitude_setpoint: rate [0-9.]+ Hz")))
+      << setpoint.output;
+  // A state topic published once: the writer's kept sample reaches the late-joining monitor.
+  const auto plan = run_tool({"topic", "echo", "mission/flightplan", "--once", "--domain", d}, "plan", 10s);
+  EXPECT_TRUE(plan.status.exited && plan.status.code == 0) << plan.status.describe() << plan.output;
+  EXPECT_NE(plan.output.find("\nwaypoints:\n  - p_W: ["), std::string::npos) << plan.output;
 
   // Watching did not disturb the flight: it is still going, and Ctrl-C ends it as usual.
   EXPECT_FALSE(launcher.poll()) << "the launch ended while the tools ran; see " << run << ".log";

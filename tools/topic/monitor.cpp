@@ -27,7 +27,7 @@ MonitorParticipant::~MonitorParticipant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership) {
+dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership, bool late_joiner) {
   dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
   // Best effort: the writer never waits for, resends to or tracks acknowledgements of this
   // reader, so watching a topic costs its publisher one more send per sample and nothing else.
@@ -35,9 +35,9 @@ dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership) {
   qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 64;  // room for a burst while the listener thread is busy
-  qos.resource_limits().max_samples = 64;
-  qos.resource_limits().max_instances = 8;
-  qos.resource_limits().max_samples_per_instance = 64;
+  // State topics publish on change; a volatile reader would wait for the next change. A
+  // best-effort transient-local reader gets the writer's kept sample once, on matching.
+  if (late_joiner) qos.durability().kind = dds::TRANSIENT_LOCAL_DURABILITY_QOS;
   // Infinite deadline and liveliness lease (the defaults) request nothing, so every writer's
   // offer satisfies them. Ownership kind is the one policy that must be equal on both sides.
   qos.ownership().kind = exclusive_ownership ? dds::EXCLUSIVE_OWNERSHIP_QOS : dds::SHARED_OWNERSHIP_QOS;

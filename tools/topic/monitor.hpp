@@ -1,7 +1,7 @@
 #pragma once
 // A participant for the topic tools and a typed reader that watches a topic without disturbing
-// its writers: best effort, volatile, keep last, no deadline, and the ownership kind of the
-// topic's profile (exclusive ownership must match for a reader to match at all).
+// its writers: best effort, volatile (transient-local for state topics), keep last, no deadline,
+// and the ownership kind of the topic's profile (it must equal the writer's for a reader to match).
 
 #include "common/messages.hpp"
 #include "tools/topic/qos_profile.hpp"
@@ -44,8 +44,9 @@ class MonitorParticipant {
   std::vector<NamedProfile> profiles_;
 };
 
-/// The monitoring reader QoS: see the file comment.
-eprosima::fastdds::dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership);
+/// The monitoring reader QoS: see the file comment. late_joiner (for state topics, whose writers
+/// keep their latest sample) asks for transient-local durability to receive that sample.
+eprosima::fastdds::dds::DataReaderQos monitor_reader_qos(bool exclusive_ownership, bool late_joiner = false);
 
 /// Calls on_sample(sample, info) on the DDS listener thread for every valid sample of T on topic.
 /// The callback must be quick: it runs where the next samples wait.
@@ -54,7 +55,8 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
  public:
   using Callback = std::function<void(const T&, const eprosima::fastdds::dds::SampleInfo&)>;
 
-  MonitorReader(MonitorParticipant& participant, const std::string& topic, bool exclusive_ownership, Callback cb)
+  MonitorReader(MonitorParticipant& participant, const std::string& topic, bool exclusive_ownership,
+                bool late_joiner, Callback cb)
       : participant_(participant.get()), callback_(std::move(cb)) {
     namespace dds = eprosima::fastdds::dds;
     dds::TypeSupport type(new typename TypeSupportOf<T>::type());
@@ -65,7 +67,7 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
     topic_ = participant_->create_topic(topic, TypeSupportOf<T>::name, dds::TOPIC_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (!topic_ || !subscriber_) throw std::runtime_error("cannot create topic '" + topic + "'");
-    reader_ = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership), this);
+    reader_ = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership, late_joiner), this);
     if (!reader_) throw std::runtime_error("cannot create a reader on '" + topic + "'");
   }
 
