@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 template <class F>
 nlohmann::json time_calls(int n, F&& f) {
   for (int i = 0; i < n / 10 + 10; ++i) f();  // warm caches and branch predictors
-  std::vector<double> ns(std::size_t(n));
+  std::vector<double> ns(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const auto t0 = Clock::now();
     f();

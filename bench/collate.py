@@ -198,15 +198,24 @@ P("Loops are periodic (each process polls its newest inputs at its own rate); an
 P("")
 P("| figure | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")
 P("|---|---|---|---|---|---|---|")
+pe_age_count = probe.get("e2e", {}).get("age_us", {}).get("count", "")
 if e2e:
     r50 = e2e.get("p50", float("nan")) / 150.0
     r99 = e2e.get("p99", float("nan")) / 500.0
     P(f"| mocap sample -> motor command that used it (us), periodic | {fmt(e2e.get('p50'))} | {fmt(e2e.get('p99'))} | "
-      f"{fmt(e2e.get('max'))} | {e2e.get('count', e2e.get('n', ''))} | p50 150, p99 500 | {fmt(r50, 2)}x, {fmt(r99, 2)}x |")
+      f"{fmt(e2e.get('max'))} | {pe_age_count} | p50 150, p99 500 | {fmt(r50, 2)}x, {fmt(r99, 2)}x |")
     res["end_to_end"]["ratio_p50_over_aim"] = r50
     res["end_to_end"]["ratio_p99_over_aim"] = r99
     aims.append(("e2e p50 <= 150 us (event-driven; measured periodic)", f"{fmt(e2e.get('p50'))} us", e2e.get("p50", 1e9) <= 150))
     aims.append(("e2e p99 <= 500 us (event-driven; measured periodic)", f"{fmt(e2e.get('p99'))} us", e2e.get("p99", 1e9) <= 500))
+pe = probe.get("e2e", {})
+res["end_to_end"]["recording_e2e"] = pe
+for key, label in (("first_use_us", "same, first motor command per mocap sample (recording)"),
+                   ("software_us", "software only: recorder got mocap sample -> recorder got that first motor command")):
+    v = pe.get(key, {})
+    if v.get("count"):
+        P(f"| {label} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | "
+          f"p50 150, p99 500 | {fmt(v['p50'] / 150, 2)}x, {fmt(v['p99'] / 500, 2)}x |")
 for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
     tm = (m.get("topics") or {}).get(t)
     if tm and isinstance(tm.get("latency_us"), dict):
@@ -216,14 +225,15 @@ for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_set
 P("")
 P("Loops, from each process's last `Health` in the recording:")
 P("")
-P("| process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) |")
-P("|---|---|---|---|---|---|---|")
+P("| process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) | Health reports recorded, last at t s |")
+P("|---|---|---|---|---|---|---|---|")
+t0_ns = (probe.get("truth") or {}).get("first_stamp_ns", 0)
 loop_ok = True
 for name, h in sorted((probe.get("health") or {}).items()):
     for lp in h.get("loops", []):
         tgt, ach, err = lp["target_hz"], lp["achieved_hz"], lp["period_error_p99_us"]
         P(f"| {name} | {lp['name']} | {fmt(tgt)} | {fmt(ach)} | {fmt(ach / tgt if tgt else None, 3)} | {fmt(err)} | "
-          f"{fmt(err / 200.0, 2)}x |")
+          f"{fmt(err / 200.0, 2)}x | {h.get('reports')}, {fmt((h.get('stamp_ns', 0) - t0_ns) * 1e-9, 1)} |")
         if tgt >= 500 and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
             loop_ok = False
 aims.append(("512 Hz loops with p99 period error < 200 us", "see loops table", loop_ok))

@@ -91,6 +91,7 @@ def main():
                 p["first_sample"] = r
                 p["first"] = now
             p["last"] = r
+            p["max_threads"] = max(p.get("max_threads", 0), r["threads"])
             p["last_t"] = now
             if strace and strace["proc"] is None and p["name"] == strace["name"] and now - p["first"] > 1.0:
                 strace["proc"] = subprocess.Popen(
@@ -118,7 +119,7 @@ def main():
                     "user_pct": round(100.0 * (cpu_u - f["utime_s"]) / wall, 1),
                     "sys_pct": round(100.0 * (cpu_s - f["stime_s"]) / wall, 1),
                     "rss_mb": round(l["rss_kb"] / 1024, 1), "peak_rss_mb": round(l["hwm_kb"] / 1024, 1),
-                    "threads": l["threads"], "vcsw": l["vcsw"], "ivcsw": l["ivcsw"]})
+                    "threads": p.get("max_threads", l["threads"]), "vcsw": l["vcsw"], "ivcsw": l["ivcsw"]})
     res.sort(key=lambda r: r["name"])
     with open(out, "w") as f:
         json.dump(res, f, indent=2)

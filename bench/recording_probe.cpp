@@ -2,7 +2,13 @@
 //   health: per "<name>/health" topic, the last Health report (state and each loop's target and
 //           achieved rate and p99 period error) and how many reports there were;
 //   truth:  count and first/last stamp_ns and recv_ns of sim/truth (sim time span of the run);
-//   topics: sample count per topic.
+//   topics: sample count per topic;
+//   e2e:    mocap-to-motor-command latency split at the recorder's arrival of the mocap sample:
+//           "age_us" (every motor command: recv - origin_ns, what metrics.json reports),
+//           "first_use_us" (the first motor command carrying each origin: recv - origin_ns) and
+//           "software_us" (that first motor command's recv minus the recorder's recv of the mocap
+//           sample itself: the pipeline estimator -> guidance -> attitude without the simulated
+//           mocap link latency). Real-time runs only (recv_ns is the system clock there).
 //
 //   recording_probe DIR/recording.sqlite
 
@@ -12,10 +18,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <unordered_map>
 #include <string>
 
 using namespace swiftlet;
+
+namespace {
+nlohmann::json percentiles(std::vector<double> v) {
+  if (v.empty()) return {{"count", 0}};
+  std::sort(v.begin(), v.end());
+  auto at = [&](double p) { return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))]; };
+  return {{"count", v.size()}, {"p50", at(0.5)}, {"p99", at(0.99)}, {"max", v.back()}, {"min", v.front()}};
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -71,6 +89,25 @@ int main(int argc, char** argv) {
       truth = {{"count", n}, {"first_stamp_ns", fs}, {"last_stamp_ns", ls}, {"first_recv_ns", fr}, {"last_recv_ns", lr}};
     }
     out["truth"] = truth;
+    std::unordered_map<std::uint64_t, std::int64_t> mocap_recv;  // mocap stamp -> recorder arrival
+    rec.for_each(topics::kMocapPose, [&](const recorder::RawSample& s) {
+      mocap_recv.emplace(std::uint64_t(s.stamp_ns), s.recv_ns);
+    });
+    std::vector<double> age, first_use, software;
+    std::unordered_map<std::uint64_t, bool> seen;
+    rec.for_each(topics::kMotorCommand, [&](const recorder::RawSample& s) {
+      msg::MotorCommand m;
+      if (!deserialize(s.data, m) || m.origin_ns() == 0) return;
+      const double a = double(s.recv_ns - std::int64_t(m.origin_ns())) * 1e-3;
+      age.push_back(a);
+      if (seen.emplace(m.origin_ns(), true).second) {
+        first_use.push_back(a);
+        const auto it = mocap_recv.find(m.origin_ns());
+        if (it != mocap_recv.end()) software.push_back(double(s.recv_ns - it->second) * 1e-3);
+      }
+    });
+    out["e2e"] = {{"age_us", percentiles(age)}, {"first_use_us", percentiles(first_use)},
+                  {"software_us", percentiles(software)}};
     out["meta"] = rec.meta();
     std::cout << out.dump(2) << "\n";
     return 0;

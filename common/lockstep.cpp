@@ -11,28 +11,26 @@ namespace {
 
 bool is_clock_topic(const std::string& topic) { return topic == topics::kClock || topic == topics::kStepDone; }
 
-// Per topic this node reads, the fewest writers any of its readers has matched.
-std::map<std::string, std::uint64_t> matched_counts(const Node& node) {
+// Per topic, the fewest matches any of the endpoints on it has (readers: writers matched;
+// writers: readers matched).
+template <class Endpoints, class Matched>
+std::map<std::string, std::uint64_t> fewest_matched(const Endpoints& endpoints, Matched matched) {
   std::map<std::string, std::uint64_t> m;
-  for (const auto* r : node.readers()) {
-    if (is_clock_topic(r->topic())) continue;
-    const auto n = static_cast<std::uint64_t>(r->matched_writers());
-    const auto it = m.find(r->topic());
-    m[r->topic()] = it == m.end() ? n : std::min(it->second, n);
+  for (const auto* e : endpoints) {
+    if (is_clock_topic(e->topic())) continue;
+    const auto n = static_cast<std::uint64_t>(matched(*e));
+    const auto it = m.find(e->topic());
+    m[e->topic()] = it == m.end() ? n : std::min(it->second, n);
   }
   return m;
 }
 
-// Per topic this node writes, the fewest readers any of its writers has matched.
+std::map<std::string, std::uint64_t> matched_counts(const Node& node) {
+  return fewest_matched(node.readers(), [](const GatedReader& r) { return r.matched_writers(); });
+}
+
 std::map<std::string, std::uint64_t> readers_matched(const Node& node) {
-  std::map<std::string, std::uint64_t> m;
-  for (const auto* w : node.writers()) {
-    if (is_clock_topic(w->topic())) continue;
-    const auto n = static_cast<std::uint64_t>(w->matched_readers());
-    const auto it = m.find(w->topic());
-    m[w->topic()] = it == m.end() ? n : std::min(it->second, n);
-  }
-  return m;
+  return fewest_matched(node.writers(), [](const CountedWriter& w) { return w.matched_readers(); });
 }
 
 std::map<std::string, std::uint64_t> own_counts(const Node& node) {
@@ -217,8 +215,12 @@ void LockstepMaster::wait_for_followers() {
     std::map<std::string, std::uint64_t> matched;  // topic -> writers matched
   };
   std::map<std::string, Hello> hellos;
+  std::string waiting_for;  // the first unmatched pair, for the timeout message
   auto ready = [&] {
-    if (static_cast<int>(hellos.size()) < followers_) return false;
+    if (static_cast<int>(hellos.size()) < followers_) {
+      waiting_for = "hellos from every follower";
+      return false;
+    }
     std::map<std::string, Hello> all = hellos;
     all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_)};
     std::map<std::string, std::uint64_t> writers, readers;
@@ -229,11 +231,19 @@ void LockstepMaster::wait_for_followers() {
     for (const auto& [name, h] : all) {
       for (const auto& [topic, n] : h.matched) {
         const auto it = writers.find(topic);
-        if (it != writers.end() && n < it->second) return false;
+        if (it != writers.end() && n < it->second) {
+          waiting_for = name + " reading '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(it->second) +
+                        " writers matched)";
+          return false;
+        }
       }
       for (const auto& [topic, n] : h.writes) {
         const auto it = readers.find(topic);
-        if (it != readers.end() && n < it->second) return false;
+        if (it != readers.end() && n < it->second) {
+          waiting_for = name + " writing '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(it->second) +
+                        " readers matched)";
+          return false;
+        }
       }
     }
     return true;
@@ -248,7 +258,8 @@ void LockstepMaster::wait_for_followers() {
       std::string names;
       for (const auto& [name, h] : hellos) names += (names.empty() ? "" : ", ") + name;
       throw LockstepError("lockstep: " + std::to_string(hellos.size()) + " of " + std::to_string(followers_) +
-                          " followers ready within the discovery timeout (ready: " + names + ")");
+                          " followers said hello within the discovery timeout (" + names + "); still waiting for " +
+                          waiting_for);
     }
     node_.wait_for_arrival([&] { return stop_.load(); }, std::chrono::milliseconds(10));
   }

@@ -72,43 +72,6 @@ struct Plot {
   std::string script;   // gnuplot commands after the terminal and output lines
 };
 
-// Runs `gnuplot script` in dir with its output appended to log; returns "" or why it failed.
-std::string run_gnuplot(const ReportOptions& o, const std::string& dir, const std::string& script, const std::string& log) {
-  // posix_spawn rather than fork: the launcher calls this with DDS threads still around.
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv = {const_cast<char*>(o.gnuplot.c_str()), const_cast<char*>(script.c_str()), nullptr};
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, o.gnuplot.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc == ENOENT || rc == EACCES) {
-    return "gnuplot ('" + o.gnuplot + "') is not installed; install the Debian package gnuplot-nox";
-  }
-  if (rc != 0) return "cannot start gnuplot: " + std::string(std::strerror(rc));
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.gnuplot_timeout_s);
-  int status = 0;
-  while (true) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) break;
-    if (r < 0) return "lost the gnuplot process";
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return "gnuplot took longer than " + num(o.gnuplot_timeout_s) + " s and was killed";
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    return "gnuplot ('" + o.gnuplot + "') is not installed; install the Debian package gnuplot-nox";
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "gnuplot failed on " + script + " (see plots/data/gnuplot.log)";
-  return "";
-}
-
 // Data files and scripts of every plot the recording has data for.
 std::vector<Plot> make_plots(const RunData& run, const json& metrics, const std::string& data_dir) {
   std::vector<Plot> plots;
@@ -428,6 +391,43 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
 }
 
 }  // namespace
+
+std::string run_gnuplot(const ReportOptions& o, const std::string& dir, const std::string& script, const std::string& log) {
+  // posix_spawn rather than fork: the launcher calls this with DDS threads still around.
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> argv = {const_cast<char*>(o.gnuplot.c_str()), const_cast<char*>(script.c_str()), nullptr};
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, o.gnuplot.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc == ENOENT || rc == EACCES) {
+    return "gnuplot ('" + o.gnuplot + "') is not installed; install the Debian package gnuplot-nox";
+  }
+  if (rc != 0) return "cannot start gnuplot: " + std::string(std::strerror(rc));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.gnuplot_timeout_s);
+  int status = 0;
+  while (true) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0) return "lost the gnuplot process";
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return "gnuplot took longer than " + num(o.gnuplot_timeout_s) + " s and was killed";
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    return "gnuplot ('" + o.gnuplot + "') is not installed; install the Debian package gnuplot-nox";
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "gnuplot failed on " + script + " (see plots/data/gnuplot.log)";
+  return "";
+}
+
 
 ReportResult build_report(const std::string& run_dir, const json& metrics, const ReportOptions& options) {
   const std::string db = run_dir + "/recording.sqlite";

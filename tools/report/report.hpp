@@ -44,6 +44,10 @@ struct ReportResult {
 /// gnuplot report.html is still written and says that the plots are missing. Throws
 /// std::runtime_error naming the file when the recording cannot be read or the page written.
 ReportResult build_report(const std::string& run_dir, const nlohmann::json& metrics, const ReportOptions& options);
+
+/// Runs `gnuplot script` in dir with its output appended to log; returns "" or why it failed.
+std::string run_gnuplot(const ReportOptions& options, const std::string& dir, const std::string& script,
+                        const std::string& log);
 void build_report(const std::string& run_dir, const nlohmann::json& metrics);
 
 }  // namespace swiftlet::report
