@@ -204,15 +204,16 @@ void LockstepMaster::stop() {
   node_.notify_arrival();
 }
 
-void LockstepMaster::wait_for_followers() {
+std::map<std::string, std::map<std::string, std::uint64_t>> LockstepMaster::wait_for_followers() {
   // Start-up handshake: every follower repeats a hello (StepDone at stamp 0) with, per topic it
   // writes, the readers its writer has matched and, per topic it reads, the writers its reader
   // has matched. Discovery is matched from both ends separately, and a sample written before
   // its writer knows a reader is not delivered to it, so ticking starts only when both ends of
   // every writer-reader pair have matched.
   struct Hello {
-    std::map<std::string, std::uint64_t> writes;  // topic -> readers matched
-    std::map<std::string, std::uint64_t> matched;  // topic -> writers matched
+    std::map<std::string, std::uint64_t> writes;     // topic -> readers matched
+    std::map<std::string, std::uint64_t> matched;    // topic -> writers matched
+    std::map<std::string, std::uint64_t> published;  // topic -> samples published (0 before the first tick)
   };
   std::map<std::string, Hello> hellos;
   std::string waiting_for;  // the first unmatched pair, for the timeout message
@@ -222,7 +223,7 @@ void LockstepMaster::wait_for_followers() {
       return false;
     }
     std::map<std::string, Hello> all = hellos;
-    all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_)};
+    all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_), {}};
     std::map<std::string, std::uint64_t> writers, readers;
     for (const auto& [name, h] : all) {
       for (const auto& [topic, n] : h.writes) ++writers[topic];
@@ -251,9 +252,17 @@ void LockstepMaster::wait_for_followers() {
   const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
   while (!stop_.load()) {
     done_sub_->drain([&](const msg::StepDone& d) {
-      if (d.stamp_ns() == 0) hellos[d.participant().to_string()] = Hello{to_map(d.readers_matched()), to_map(d.matched())};
+      if (d.stamp_ns() == 0) {
+        hellos[d.participant().to_string()] = Hello{to_map(d.readers_matched()), to_map(d.matched()), to_map(d.counts())};
+      }
     });
-    if (ready()) return;
+    if (ready()) {
+      // Every topic a follower writes is counted from the first tick on, so not even its first
+      // sample reaches a reader before the clock says it was published.
+      std::map<std::string, std::map<std::string, std::uint64_t>> counts;
+      for (const auto& [name, h] : hellos) counts[name] = h.published;
+      return counts;
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       std::string names;
       for (const auto& [name, h] : hellos) names += (names.empty() ? "" : ", ") + name;
@@ -263,14 +272,17 @@ void LockstepMaster::wait_for_followers() {
     }
     node_.wait_for_arrival([&] { return stop_.load(); }, std::chrono::milliseconds(10));
   }
+  return {};
 }
 
 void LockstepMaster::spin() {
-  wait_for_followers();
   // The tick is the fastest loop's period (the plant's rate), so every loop runs on time.
   const std::int64_t period_ns = loops_.min_period_ns();
-  std::map<std::string, std::map<std::string, std::uint64_t>> follower_counts;
+  std::map<std::string, std::map<std::string, std::uint64_t>> follower_counts = wait_for_followers();
   std::map<std::string, std::uint64_t> totals;
+  for (const auto& [name, c] : follower_counts) {
+    for (const auto& [topic, n] : c) totals[topic] += n;
+  }
   for (std::uint64_t k = 1; !stop_.load(); ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * period_ns;
     now_ns_.store(t);

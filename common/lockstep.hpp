@@ -96,7 +96,8 @@ class LockstepMaster final : public Executor {
   std::vector<LoopReport> take_loop_reports() override { return loops_.take_reports(now_ns_.load()); }
 
  private:
-  void wait_for_followers();
+  /// The start-up handshake; returns each follower's published counts (all 0).
+  std::map<std::string, std::map<std::string, std::uint64_t>> wait_for_followers();
 
   Node& node_;
   int followers_;

@@ -3,14 +3,17 @@
      profile of the same name (see the topics table in README.md). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
-    <!-- Short participant leases: a killed process is noticed (and exclusive ownership moves)
-         when its lease expires, so the lease is the hand-over time (ARCHITECTURE.md, QoS). -->
+    <!-- The participant lease is the time in which a killed process is noticed (and exclusive
+         ownership moves). 300 ms was tried first: on a loaded 2-core machine (two launches under
+         ctest -j2) live participants then missed their lease, their matches dropped and reliable
+         samples were lost. 3 s is robust there; a hot-standby experiment can use a shorter lease
+         with its own QoS file (SWIFTLET_QOS_FILE). -->
     <participant profile_name="swiftlet_participant">
       <rtps>
         <builtin>
           <discovery_config>
-            <leaseDuration><sec>0</sec><nanosec>300000000</nanosec></leaseDuration>
-            <leaseAnnouncement><sec>0</sec><nanosec>50000000</nanosec></leaseAnnouncement>
+            <leaseDuration><sec>3</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>
       </rtps>

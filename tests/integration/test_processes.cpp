@@ -50,8 +50,9 @@ struct Finished {
   std::string output;
 };
 
-Finished run_to_end(const std::vector<std::string>& argv) {
-  const std::string out = temp_file("run.out");
+// Each run writes its own output file: ctest runs the cases in parallel.
+Finished run_to_end(const std::vector<std::string>& argv, const std::string& tag) {
+  const std::string out = temp_file(tag + ".out");
   ChildProcess p(argv, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, out);
   EXPECT_TRUE(wait_for([&] { return p.poll().has_value(); }, 20s)) << argv[0] << " did not exit";
   const ExitStatus s = p.terminate();
@@ -69,7 +70,7 @@ class BadParameters : public ::testing::TestWithParam<BadParam> {};
 
 TEST_P(BadParameters, ExitCode2WithMessageNamingKeyValueAndAllowed) {
   const BadParam& c = GetParam();
-  const Finished r = run_to_end({bin(c.program), "--domain", "220", "--set", c.assignment});
+  const Finished r = run_to_end({bin(c.program), "--domain", "220", "--set", c.assignment}, c.name);
   EXPECT_TRUE(r.status.exited) << r.status.describe();
   EXPECT_EQ(r.status.code, 2) << r.output;
   for (const auto& part : c.expected) EXPECT_NE(r.output.find(part), std::string::npos) << part << " not in: " << r.output;
@@ -91,13 +92,13 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Processes, BadParameterFileNamesTheFile) {
   const std::string file = temp_file("bad_vehicle.yaml");
   std::ofstream(file) << "mass_kg: 0.452\nmas_kg: 1\n";
-  const Finished r = run_to_end({bin("swiftlet_plant"), "--domain", "220", "--set", "vehicle_file=" + file});
+  const Finished r = run_to_end({bin("swiftlet_plant"), "--domain", "220", "--set", "vehicle_file=" + file}, "bad_file");
   EXPECT_EQ(r.status.code, 2) << r.output;
   EXPECT_NE(r.output.find(file + ": unknown key 'mas_kg'"), std::string::npos) << r.output;
 }
 
 TEST(Processes, UnknownFlagIsAUsageError) {
-  const Finished r = run_to_end({bin("swiftlet_attitude"), "--no-such-flag"});
+  const Finished r = run_to_end({bin("swiftlet_attitude"), "--no-such-flag"}, "bad_flag");
   EXPECT_EQ(r.status.code, 2) << r.output;
 }
 
