@@ -10,11 +10,13 @@
 //         });
 //   }
 
+#include "common/component_context.hpp"
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"
 #include "common/health.hpp"
 #include "common/lockstep.hpp"
 #include "common/logging.hpp"
+#include "common/param_service.hpp"
 #include "common/params.hpp"
 #include "common/signals.hpp"
 
@@ -28,12 +30,6 @@
 
 namespace swiftlet {
 
-struct ComponentContext {
-  Node& node;
-  Executor& executor;
-  HealthReporter& health;
-  std::shared_ptr<spdlog::logger> log;
-};
 
 /// Options every process accepts.
 struct CommonOptions {
@@ -119,6 +115,7 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
                 opts.lockstep ? "lockstep" : opts.lockstep_master >= 0 ? "lockstep master" : "real time",
                 opts.params_file.empty() ? "(defaults)" : opts.params_file);
       auto component = make(ctx, p);
+      ParamService<Params, typename decltype(component)::element_type> param_service(ctx, p, *component);
       executor->spin();
       log->info("stopping");
     }

@@ -10,6 +10,7 @@
 #include "ImuSamplePubSubTypes.h"
 #include "MocapPosePubSubTypes.h"
 #include "MotorCommandPubSubTypes.h"
+#include "ParamPubSubTypes.h"
 #include "StateEstimatePubSubTypes.h"
 
 namespace swiftlet {
@@ -37,6 +38,8 @@ SWIFTLET_TYPE_SUPPORT(Flightplan)
 SWIFTLET_TYPE_SUPPORT(Health)
 SWIFTLET_TYPE_SUPPORT(Clock)
 SWIFTLET_TYPE_SUPPORT(StepDone)
+SWIFTLET_TYPE_SUPPORT(ParamRequest)
+SWIFTLET_TYPE_SUPPORT(ParamReply)
 #undef SWIFTLET_TYPE_SUPPORT
 
 /// The topic names of ARCHITECTURE.md, in one place.
@@ -51,6 +54,8 @@ inline constexpr const char* kMotorCommand = "attitude/motor_command";
 inline constexpr const char* kFlightplan = "mission/flightplan";
 inline constexpr const char* kClock = "sim/clock";
 inline constexpr const char* kStepDone = "sim/step_done";
+inline constexpr const char* kParamRequest = "param/request";
+inline constexpr const char* kParamReply = "param/reply";
 /// Health of component NAME is published on "NAME/health".
 inline std::string health(const std::string& component) { return component + "/health"; }
 }  // namespace topics

@@ -4,7 +4,7 @@ find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(SWIFTLET_IDL_TYPES
   GroundTruth ImuSample MocapPose StateEstimate AttitudeSetpoint GuidanceStatus MotorCommand
-  Flightplan Health Clock)
+  Flightplan Health Clock Param)
 
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/swiftlet/msg)
 set(gen_sources)

@@ -4,6 +4,7 @@
 #include "tools/export_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
+#include "tools/param_command.hpp"
 #include "tools/plan_command.hpp"
 #include "tools/sweep_command.hpp"
 #include "tools/report_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_export_command(app);
   swiftlet::tools::add_compare_command(app);
   swiftlet::tools::add_sweep_command(app);
+  swiftlet::tools::add_param_command(app);
   swiftlet::tools::add_topic_command(app);
   try {
     app.parse(argc, argv);

@@ -23,6 +23,16 @@ class MocapNode {
                   p.mocap.jitter_s, p.mocap.dropout_probability, p.mocap.outages, p.mocap.outage_mode);
   }
 
+  /// Runtime parameter changes (ParamService): the source model changes from the next sample on.
+  std::string set_params(const MocapNodeParams& p) {
+    if (p.loop_rate_hz != p_.loop_rate_hz) return "loop_rate_hz applies at start-up only";
+    p_ = p;
+    source_.set_params(p.mocap);
+    ctx_.log->info("mocap now at {} Hz, latency {} s + [0, {}] s, dropout {}", p.mocap.rate_hz, p.mocap.latency_s,
+                   p.mocap.jitter_s, p.mocap.dropout_probability);
+    return {};
+  }
+
  private:
   void take_truth() {
     truth_sub_->drain([&](const msg::GroundTruth& g) {

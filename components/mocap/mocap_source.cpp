@@ -35,7 +35,18 @@ void MocapSource::reset() {
 
 std::int64_t MocapSource::grid_ns(std::uint64_t k) const {
   // From the index, not by accumulating a rounded period, so the rate has no drift.
-  return t0_ns_ + static_cast<std::int64_t>(std::llround(double(k) * 1e9 / params_.rate_hz));
+  return grid_origin_ns_ + static_cast<std::int64_t>(std::llround(double(k) * 1e9 / params_.rate_hz));
+}
+
+void MocapSource::set_params(const MocapParams& params) {
+  if (have_truth_ && next_k_ > 0 && params.rate_hz != params_.rate_hz) {
+    grid_origin_ns_ = grid_ns(next_k_ - 1);
+    next_k_ = 1;
+  }
+  const std::uint64_t seed = params_.seed;
+  params_ = params;
+  params_.seed = seed;
+  outages_ = parse_outages(params.outages).value_or(outages_);
 }
 
 bool MocapSource::in_outage(std::int64_t stamp_ns) const {
@@ -54,6 +65,7 @@ void MocapSource::add_truth(const TruthPose& truth) {
   if (!have_truth_) {
     have_truth_ = true;
     t0_ns_ = truth.stamp_ns;
+    grid_origin_ns_ = truth.stamp_ns;
     last_truth_ = truth;
     next_k_ = 0;
     make_sample(truth.stamp_ns, truth.p_WB, truth.q_WB.normalized());

@@ -64,6 +64,10 @@ class MocapSource {
   /// The samples due by now_ns (deliver_ns <= now_ns), oldest first. Delivery never reorders.
   std::vector<PoseSample> release(std::int64_t now_ns);
 
+  /// Applies new settings to the samples made from now on; a new rate restarts the sample grid
+  /// at the last sample instant. The seed and the outage time base stay.
+  void set_params(const MocapParams& params);
+
   /// Samples made but not yet delivered.
   std::size_t pending() const { return queue_.size(); }
   const MocapStats& stats() const { return stats_; }
@@ -82,7 +86,8 @@ class MocapSource {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   bool have_truth_ = false;
   TruthPose last_truth_;
-  std::int64_t t0_ns_ = 0;       // first truth stamp: grid origin and outage time base
+  std::int64_t t0_ns_ = 0;       // first truth stamp: outage time base
+  std::int64_t grid_origin_ns_ = 0;  // instant of grid index 0
   std::uint64_t next_k_ = 0;     // index of the next grid instant
   std::int64_t last_deliver_ns_ = 0;
   std::deque<PoseSample> queue_;

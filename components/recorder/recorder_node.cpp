@@ -37,6 +37,8 @@ class RecorderNode {
     add<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
     add<msg::MotorCommand>(topics::kMotorCommand, "command");
     add<msg::Flightplan>(topics::kFlightplan, "state");
+    add<msg::ParamRequest>(topics::kParamRequest, "service");
+    add<msg::ParamReply>(topics::kParamReply, "service");
     std::stringstream names(p.health_of);
     for (std::string name; std::getline(names, name, ',');) {
       if (!name.empty()) add<msg::Health>(topics::health(name), "health");

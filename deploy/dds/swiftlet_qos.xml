@@ -84,6 +84,16 @@
       </qos>
     </data_reader>
 
+    <!-- service: requests and replies (runtime parameters); none may be lost, none replayed. -->
+    <data_writer profile_name="service">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_writer>
+    <data_reader profile_name="service">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+    </data_reader>
+
     <!-- health: a few reports a second; the newest is what counts. -->
     <data_writer profile_name="health">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>

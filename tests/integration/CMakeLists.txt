@@ -1,7 +1,7 @@
 # Integration tests: real processes over DDS, each on its own domain id (tests/README.md).
 swiftlet_gtest(test_processes SOURCES test_processes.cpp LIBS swiftlet_common)
 target_compile_definitions(test_processes PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-add_dependencies(test_processes swiftlet_plant swiftlet_attitude_node)
+add_dependencies(test_processes swiftlet_plant swiftlet_attitude_node swiftlet_mocap_node swiftlet_cli)
 
 # Plant + INDI attitude loop in real time: hover 5 s under 2 deg error, then a 20 deg pitch step.
 add_test(NAME integration.plant_attitude.hover_pitch_step
@@ -88,9 +88,10 @@ target_compile_definitions(test_topic_tools PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RU
 add_dependencies(test_topic_tools swiftlet_cli)
 
 # Failsafes with expectations on what the vehicle does (domains 133-135): a mocap outage that
-# ends in a landing, one that ends in time to resume, and guidance killed in flight (real time).
+# ends in a landing, one that ends in time to resume, and guidance killed in flight (real time);
+# and the rectangle with mocap rate, latency and dropout changed in flight (136).
 set(domain 132)
-foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints)
+foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints rectangle-mocap-degrades)
   math(EXPR domain "${domain} + 1")
   add_test(NAME scenario.${failsafe}
     COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/${failsafe}.yaml --quiet --domain ${domain}

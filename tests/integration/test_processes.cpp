@@ -54,7 +54,7 @@ struct Finished {
 Finished run_to_end(const std::vector<std::string>& argv, const std::string& tag) {
   const std::string out = temp_file(tag + ".out");
   ChildProcess p(argv, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, out);
-  EXPECT_TRUE(wait_for([&] { return p.poll().has_value(); }, 20s)) << argv[0] << " did not exit";
+  EXPECT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s)) << argv[0] << " did not exit";
   const ExitStatus s = p.terminate();
   return {s, read_file(out)};
 }
@@ -201,6 +201,38 @@ TEST(Processes, AttitudeDropsBadSetpointsAndFailsSafeWhenTheyStop) {
   EXPECT_TRUE(wait_for([&] { return health->latest() && health->latest()->state() == msg::HEALTH_FAILSAFE; }, 10s));
   EXPECT_TRUE(attitude.terminate(10s).code == 0);
   EXPECT_TRUE(plant.terminate(10s).code == 0);
+}
+
+TEST(Processes, ParamSetIsValidatedAsAtStartUpAndGetReadsIt) {
+  ChildProcess mocap({bin("swiftlet_mocap"), "--domain", "224"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
+                     temp_file("mocap_param.out"));
+  const std::string cli = std::string(SWIFTLET_BIN_DIR) + "/swiftlet";
+  auto param = [&](std::vector<std::string> args, const std::string& tag) {
+    args.insert(args.begin(), {cli, "param"});
+    args.insert(args.end(), {"--domain", "224", "--timeout", "20"});
+    return run_to_end(args, tag);
+  };
+  Finished r = param({"get", "mocap.mocap.rate_hz"}, "param_get_1");
+  EXPECT_EQ(r.status.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mocap.mocap.rate_hz: 120"), std::string::npos) << r.output;
+
+  r = param({"set", "mocap.mocap.rate_hz", "10"}, "param_set_ok");
+  EXPECT_EQ(r.status.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mocap.mocap.rate_hz: 10"), std::string::npos) << r.output;
+
+  // The same message as a bad --set at start-up, and nothing changes.
+  r = param({"set", "mocap.mocap.rate_hz", "5000"}, "param_set_bad");
+  EXPECT_EQ(r.status.code, 2) << r.output;
+  EXPECT_NE(r.output.find("key 'mocap.rate_hz': value 5000 is out of range; allowed: [1, 1000]"), std::string::npos)
+      << r.output;
+  r = param({"get", "mocap.mocap.rate_hz"}, "param_get_2");
+  EXPECT_NE(r.output.find("mocap.mocap.rate_hz: 10"), std::string::npos) << r.output;
+
+  r = param({"get", "mocap.no_such_key"}, "param_get_unknown");
+  EXPECT_EQ(r.status.code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown key 'no_such_key'; known keys: loop_rate_hz, mocap.rate_hz"), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(mocap.terminate(10s).code == 0);
 }
 
 }  // namespace

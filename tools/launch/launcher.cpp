@@ -102,6 +102,7 @@ class Launcher {
   std::unique_ptr<Subscriber<msg::GuidanceStatus>> status_sub_;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
   std::unique_ptr<Publisher<msg::Flightplan>> plan_pub_;
+  std::unique_ptr<Publisher<msg::ParamRequest>> param_pub_;
   std::chrono::steady_clock::time_point wall_start_;
   std::chrono::steady_clock::time_point last_progress_;
 };
@@ -217,6 +218,19 @@ void Launcher::watch_children() {
 
 void Launcher::apply_fault(const Fault& f) {
   const ComponentSpec* c = s_.find(f.component);
+  if (f.kind == "set") {
+    const auto eq = f.assignment.find('=');
+    msg::ParamRequest r;
+    r.stamp_ns(static_cast<std::uint64_t>(executor_->now_ns()));
+    r.request_id(next_fault_);
+    r.target(f.component);
+    r.op(msg::PARAM_SET);
+    r.key(f.assignment.substr(0, eq));
+    r.value(f.assignment.substr(eq + 1));
+    param_pub_->publish(r);
+    event("fault", "set " + f.component + "." + f.assignment);
+    return;
+  }
   if (f.kind == "start") {
     event("fault", "start " + f.component);
     start(*c);
@@ -322,8 +336,8 @@ int Launcher::run() {
   }
   if (lockstep_) {
     for (const auto& f : s_.faults) {
-      if (f.kind != "kill" && f.kind != "stop") continue;
-      throw params::ParamError(s_.path + ": a " + f.kind + " fault stops a lockstep participant, which stalls the clock; run it with --realtime");
+      if (f.kind == "set") continue;
+      throw params::ParamError(s_.path + ": a " + f.kind + " fault changes the set of lockstep participants, which the clock master fixes at the start; run it with --realtime");
     }
     for (const auto& c : s_.components) {
       if (!c.start) throw params::ParamError(s_.path + ": components." + c.name + ": start: false needs --realtime (lockstep participants are fixed at start)");
@@ -368,6 +382,7 @@ int Launcher::run() {
     status_sub_ = node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor", 0);
     truth_sub_ = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor", 0);
     plan_pub_ = node.publisher<msg::Flightplan>(topics::kFlightplan, "state");
+    param_pub_ = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
     std::vector<std::unique_ptr<Subscriber<msg::Health>>> health;
     for (const auto& c : s_.components) {
       if (c.start) health.push_back(node.subscriber<msg::Health>(topics::health(c.name), "health", 0));
@@ -410,6 +425,7 @@ int Launcher::run() {
     status_sub_.reset();
     truth_sub_.reset();
     plan_pub_.reset();
+    param_pub_.reset();
     health.clear();
     executor.reset();  // its clock reader and writer belong to the node
     follower_ = nullptr;

@@ -143,7 +143,7 @@ Scenario load_scenario(const std::string& path) {
     if (!faults.IsSequence()) throw ParamError(path + ": key 'faults' must be a list");
     for (std::size_t i = 0; i < faults.size(); ++i) {
       const std::string where = path + ": faults[" + std::to_string(i) + "]";
-      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "restart_after_s"}, where);
+      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "restart_after_s", "set"}, where);
       Fault f;
       f.at_s = number(faults[i], "at_s", where, 0.0, 86400.0, 0.0);
       for (const char* kind : {"kill", "stop", "start", "restart"}) {
@@ -153,7 +153,19 @@ Scenario load_scenario(const std::string& path) {
           f.component = faults[i][kind].as<std::string>();
         }
       }
-      if (f.kind.empty()) throw ParamError(where + ": needs one of kill, stop, start, restart: COMPONENT");
+      if (faults[i]["set"]) {
+        if (!f.kind.empty()) throw ParamError(where + ": one of kill, stop, start, restart, set per fault");
+        f.kind = "set";
+        const std::string a = faults[i]["set"].as<std::string>();
+        const auto dot = a.find('.');
+        const auto eq = a.find('=');
+        if (dot == std::string::npos || eq == std::string::npos || dot > eq) {
+          throw ParamError(where + ": set: '" + a + "' is not COMPONENT.KEY=VALUE (e.g. mocap.mocap.rate_hz=10)");
+        }
+        f.component = a.substr(0, dot);
+        f.assignment = a.substr(dot + 1);
+      }
+      if (f.kind.empty()) throw ParamError(where + ": needs one of kill, stop, start, restart: COMPONENT or set: C.KEY=VALUE");
       if (!names.count(f.component)) throw ParamError(where + ": no component named '" + f.component + "'");
       if (faults[i]["restart_after_s"]) f.restart_after_s = number(faults[i], "restart_after_s", where, 0.0, 86400.0, 0.0);
       s.faults.push_back(f);

@@ -1,0 +1,20 @@
+#pragma once
+#include "common/dds_node.hpp"
+#include "common/executor.hpp"
+#include "common/health.hpp"
+
+#include <spdlog/logger.h>
+
+#include <memory>
+
+namespace swiftlet {
+
+/// What a component's node gets from the process: its DDS node, its loops, its Health, its log.
+struct ComponentContext {
+  Node& node;
+  Executor& executor;
+  HealthReporter& health;
+  std::shared_ptr<spdlog::logger> log;
+};
+
+}  // namespace swiftlet

@@ -1,0 +1,94 @@
+#include "tools/param_command.hpp"
+
+#include "common/dds_node.hpp"
+#include "common/params.hpp"
+#include "common/time.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+namespace swiftlet::tools {
+
+namespace {
+
+struct ParamOptions {
+  std::string target;  // COMPONENT.KEY
+  std::string value;
+  bool set = false;
+  int domain = -1;
+  double timeout_s = 5.0;
+};
+
+int run_param(const ParamOptions& o) {
+  const auto dot = o.target.find('.');
+  const std::string component = o.target.substr(0, dot);
+  const std::string key = dot == std::string::npos ? "" : o.target.substr(dot + 1);
+  if (component.empty() || (o.set && key.empty())) {
+    std::cerr << "param: '" << o.target << "' is not COMPONENT.KEY (e.g. mocap.mocap.rate_hz)\n";
+    return params::kParamErrorExitCode;
+  }
+  const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
+  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, ""});
+  auto requests = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
+  auto replies = node.subscriber<msg::ParamReply>(topics::kParamReply, "service", 64);
+  msg::ParamRequest r;
+  r.request_id((static_cast<std::uint64_t>(getpid()) << 32) ^ static_cast<std::uint64_t>(monotonic_ns()));
+  r.target(component);
+  r.op(o.set ? msg::PARAM_SET : msg::PARAM_GET);
+  r.key(key);
+  r.value(o.value);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  auto next_send = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < deadline) {
+    // Resent until answered: a set is idempotent, and discovery may not have matched the
+    // component's reader when the first copy went out.
+    if (std::chrono::steady_clock::now() >= next_send && requests->matched_subscribers() > 0) {
+      r.stamp_ns(static_cast<std::uint64_t>(system_ns()));
+      requests->publish(r);
+      next_send = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    }
+    std::optional<msg::ParamReply> answer;
+    replies->drain([&](const msg::ParamReply& a) {
+      if (a.request_id() == r.request_id() && a.responder().to_string() == component) answer = a;
+    });
+    if (answer) {
+      if (!answer->ok()) {
+        std::cerr << "param: " << answer->message().to_string() << "\n";
+        return params::kParamErrorExitCode;
+      }
+      std::cout << o.target << ": " << answer->value().to_string() << "\n";
+      return 0;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::cerr << "param: no answer from component '" << component << "' on DDS domain " << domain << " within "
+            << o.timeout_s << " s\n";
+  return 1;
+}
+
+}  // namespace
+
+void add_param_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("param", "get or set a parameter of a running component");
+  cmd->require_subcommand(1);
+  auto o = std::make_shared<ParamOptions>();
+  auto* get = cmd->add_subcommand("get", "print a parameter (COMPONENT alone: all of them)");
+  get->add_option("target", o->target, "COMPONENT.KEY, e.g. mocap.mocap.rate_hz")->required();
+  auto* set = cmd->add_subcommand("set", "validate and apply a new value, as at start-up");
+  set->add_option("target", o->target, "COMPONENT.KEY")->required();
+  set->add_option("value", o->value, "the value, in YAML")->required();
+  for (auto* c : {get, set}) {
+    c->add_option("--domain", o->domain, "DDS domain id (default: SWIFTLET_DOMAIN or 0)")->check(CLI::Range(0, 232));
+    c->add_option("--timeout", o->timeout_s, "s to wait for the answer")->check(CLI::Range(0.1, 600.0));
+  }
+  get->callback([o] { throw CLI::RuntimeError(run_param(*o)); });
+  set->callback([o] {
+    o->set = true;
+    throw CLI::RuntimeError(run_param(*o));
+  });
+}
+
+}  // namespace swiftlet::tools
