@@ -1,5 +1,6 @@
 #include "tools/attitude_steps.hpp"
 
+#include "common/eigen_msg.hpp"
 #include "common/params.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -153,13 +154,6 @@ Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, 
   const double pitch = rpy.y() + std::clamp(-std::atan2(a_fwd, gravity_mps2), -kMaxTilt, kMaxTilt);
   const double roll = rpy.x() + std::clamp(std::atan2(a_right, gravity_mps2), -kMaxTilt, kMaxTilt);
   return from_euler(roll, pitch, rpy.z());
-}
-
-Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q) {
-  const double roll = std::atan2(2.0 * (q.w() * q.x() + q.y() * q.z()), 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
-  const double pitch = std::asin(std::clamp(2.0 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
-  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  return {roll, pitch, yaw};
 }
 
 StepTracker::StepTracker(const StepSequence& seq) : seq_(seq), per_step_(seq.steps.size()) {}

@@ -49,9 +49,6 @@ Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, 
                                           const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& p_hold_W,
                                           double gravity_mps2);
 
-/// Roll, pitch, yaw (ZYX Euler, rad) of a body-to-world quaternion.
-Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q_WB);
-
 struct StepResult {
   std::string name;
   std::size_t samples = 0;                 // samples judged (after settling)

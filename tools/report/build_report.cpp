@@ -43,10 +43,8 @@ double seconds(std::int64_t ns, std::int64_t t0) { return double(ns - t0) * 1e-9
 
 // ZYX Euler angles (roll, pitch) of a body-to-world quaternion (w, x, y, z), rad.
 std::pair<double, double> roll_pitch(const std::array<double, 4>& q) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-  return {roll, pitch};
+  const Eigen::Vector3d rpy = euler_zyx(to_quat(q));
+  return {rpy.x(), rpy.y()};
 }
 
 // gnuplot string literal in single quotes (a quote is doubled).
