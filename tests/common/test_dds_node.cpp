@@ -25,15 +25,15 @@ bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
 TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
   Node a(NodeOptions{"a", 201, ""});
   Node b(NodeOptions{"b", 201, ""});
-  auto pub = a.publisher<msg::ImuSample>(topics::kImu, "sensor");
-  auto sub = b.subscriber<msg::ImuSample>(topics::kImu, "sensor");
-  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1; }));
+  // Reliable, so a loaded machine cannot drop one of the five (sensor is best effort).
+  auto pub = a.publisher<msg::ImuSample>(topics::kImu, "service");
+  auto sub = b.subscriber<msg::ImuSample>(topics::kImu, "service");
+  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1 && pub->matched_subscribers() == 1; }));
   for (int i = 0; i < 5; ++i) {
     msg::ImuSample s;
     s.stamp_ns(1000u + static_cast<unsigned>(i));
     s.w_WB_B({0.1 * i, 0.0, 0.0});
     ASSERT_TRUE(pub->publish(s));
-    std::this_thread::sleep_for(2ms);  // best effort keep-last: give each sample its turn
   }
   ASSERT_TRUE(wait_for([&] { return sub->received() == 5; }));
   std::vector<std::uint64_t> seqs;
@@ -45,13 +45,12 @@ TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
 
 TEST(DdsNode, QueueOverflowIsCounted) {
   Node a(NodeOptions{"a", 202, ""});
-  auto pub = a.publisher<msg::Health>("x/health", "health");
-  auto sub = a.subscriber<msg::Health>("x/health", "health", 2);
-  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1; }));
+  auto pub = a.publisher<msg::Health>("x/health", "service");
+  auto sub = a.subscriber<msg::Health>("x/health", "service", 2);
+  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1 && pub->matched_subscribers() == 1; }));
   for (int i = 0; i < 6; ++i) {
     msg::Health h;
     pub->publish(h);
-    std::this_thread::sleep_for(2ms);
   }
   ASSERT_TRUE(wait_for([&] { return sub->received() == 6; }));
   EXPECT_EQ(sub->drain([](const msg::Health&) {}), 2u);
