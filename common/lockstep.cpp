@@ -131,17 +131,12 @@ bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& coun
   return true;
 }
 
-LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : node_(node), options_(options) {
+LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : LockstepExecutor(node, options) {
   clock_sub_ = node.subscriber<msg::Clock>(topics::kClock, "lockstep", 1024);
   done_pub_ = node.publisher<msg::StepDone>(topics::kStepDone, "lockstep");
 }
 
 LockstepFollower::~LockstepFollower() = default;
-
-void LockstepFollower::stop() {
-  stop_.store(true);
-  node_.notify_arrival();
-}
 
 // Until the first tick: tell the master which topics this node writes and how many writers its
 // readers have matched, so the master starts only when no sample can be lost to discovery.
@@ -188,21 +183,13 @@ void LockstepFollower::spin() {
 }
 
 LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, LockstepOptions options)
-    : node_(node),
-      followers_(followers),
-      end_ns_(end_ns),
-      options_(options) {
+    : LockstepExecutor(node, options), followers_(followers), end_ns_(end_ns) {
   if (followers < 0) throw std::invalid_argument("lockstep: follower count must be >= 0");
   clock_pub_ = node.publisher<msg::Clock>(topics::kClock, "lockstep");
   done_sub_ = node.subscriber<msg::StepDone>(topics::kStepDone, "lockstep", 1024);
 }
 
 LockstepMaster::~LockstepMaster() = default;
-
-void LockstepMaster::stop() {
-  stop_.store(true);
-  node_.notify_arrival();
-}
 
 std::map<std::string, std::map<std::string, std::uint64_t>> LockstepMaster::wait_for_followers() {
   // Start-up handshake: every follower repeats a hello (StepDone at stamp 0) with, per topic it

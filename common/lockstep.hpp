@@ -55,59 +55,62 @@ class LockstepLoops {
 bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& counts, std::chrono::nanoseconds timeout,
                     const std::atomic<bool>& stop);
 
-class LockstepFollower final : public Executor {
+/// What master and follower share: loops in sim time, the stop flag and the current tick.
+class LockstepExecutor : public Executor {
  public:
-  LockstepFollower(Node& node, LockstepOptions options = {});
-  ~LockstepFollower() override;
   void add_periodic(const std::string& name, double rate_hz, LoopFn fn) override { loops_.add(name, rate_hz, std::move(fn)); }
-  void spin() override;
-  void stop() override;
+  void stop() override {
+    stop_.store(true);
+    node_.notify_arrival();
+  }
   bool stopped() const override { return stop_.load(); }
   std::int64_t now_ns() const override { return now_ns_.load(); }
   std::vector<LoopReport> take_loop_reports() override { return loops_.take_reports(now_ns_.load()); }
+
+ protected:
+  LockstepExecutor(Node& node, LockstepOptions options) : node_(node), options_(options) {}
+
+  Node& node_;
+  LockstepOptions options_;
+  LockstepLoops loops_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::int64_t> now_ns_{0};
+};
+
+class LockstepFollower final : public LockstepExecutor {
+ public:
+  LockstepFollower(Node& node, LockstepOptions options = {});
+  ~LockstepFollower() override;
+  void spin() override;
   /// Asks the master to stop after the current tick (sent with this tick's StepDone).
   void request_stop() { stop_requested_ = true; }
   std::uint64_t ticks() const { return ticks_; }
 
  private:
-  Node& node_;
-  LockstepOptions options_;
-  LockstepLoops loops_;
+  void say_hello();
+
   std::unique_ptr<Subscriber<msg::Clock>> clock_sub_;
   std::unique_ptr<Publisher<msg::StepDone>> done_pub_;
-  std::atomic<bool> stop_{false};
-  std::atomic<std::int64_t> now_ns_{0};
   bool stop_requested_ = false;
-  void say_hello();
   std::uint64_t ticks_ = 0;
 };
 
-class LockstepMaster final : public Executor {
+class LockstepMaster final : public LockstepExecutor {
  public:
   /// followers: how many lockstep participants besides the master answer every tick. The tick
   /// is the period of the master's fastest loop. end_ns: stop after this sim time (0: never).
   LockstepMaster(Node& node, int followers, std::int64_t end_ns = 0, LockstepOptions options = {});
   ~LockstepMaster() override;
-  void add_periodic(const std::string& name, double rate_hz, LoopFn fn) override { loops_.add(name, rate_hz, std::move(fn)); }
   void spin() override;
-  void stop() override;
-  bool stopped() const override { return stop_.load(); }
-  std::int64_t now_ns() const override { return now_ns_.load(); }
-  std::vector<LoopReport> take_loop_reports() override { return loops_.take_reports(now_ns_.load()); }
 
  private:
   /// The start-up handshake; returns each follower's published counts (all 0).
   std::map<std::string, std::map<std::string, std::uint64_t>> wait_for_followers();
 
-  Node& node_;
   int followers_;
   std::int64_t end_ns_;
-  LockstepOptions options_;
-  LockstepLoops loops_;
   std::unique_ptr<Publisher<msg::Clock>> clock_pub_;
   std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;
-  std::atomic<bool> stop_{false};
-  std::atomic<std::int64_t> now_ns_{0};
 };
 
 }  // namespace swiftlet

@@ -1,5 +1,7 @@
 #include "tools/report/csv_export.hpp"
 
+#include "common/msg_names.hpp"
+
 #include "common/cdr.hpp"
 
 #include <cmath>
@@ -39,29 +41,6 @@ void put(Row& r, const std::string& n, const eprosima::fastrtps::fixed_string<N>
   r.add(n, s.to_string());
 }
 
-const char* name_of(msg::GuidanceMode m) {
-  switch (m) {
-    case msg::GUIDANCE_IDLE: return "GUIDANCE_IDLE";
-    case msg::GUIDANCE_ACCELERATE: return "GUIDANCE_ACCELERATE";
-    case msg::GUIDANCE_TRANSITION: return "GUIDANCE_TRANSITION";
-    case msg::GUIDANCE_BRAKE: return "GUIDANCE_BRAKE";
-    case msg::GUIDANCE_PID: return "GUIDANCE_PID";
-    case msg::GUIDANCE_HOLD: return "GUIDANCE_HOLD";
-    case msg::GUIDANCE_LAND: return "GUIDANCE_LAND";
-  }
-  return "unknown";
-}
-
-const char* name_of(msg::HealthState s) {
-  switch (s) {
-    case msg::HEALTH_STARTING: return "HEALTH_STARTING";
-    case msg::HEALTH_OK: return "HEALTH_OK";
-    case msg::HEALTH_DEGRADED: return "HEALTH_DEGRADED";
-    case msg::HEALTH_FAILSAFE: return "HEALTH_FAILSAFE";
-    case msg::HEALTH_ERROR: return "HEALTH_ERROR";
-  }
-  return "unknown";
-}
 
 struct Context {
   bool lockstep = true;
@@ -140,7 +119,7 @@ void flatten(const msg::GuidanceStatus& m, Row& r, const Context& c) {
   put(r, "seq", m.seq());
   put(r, "origin_ns", m.origin_ns());
   put(r, "controller", m.controller());
-  r.add("mode", name_of(m.mode()));
+  r.add("mode", enum_name(m.mode()));
   put(r, "plan_id", m.plan_id());
   put(r, "waypoint_index", m.waypoint_index());
   put(r, "lap", m.lap());
@@ -188,7 +167,7 @@ void flatten(const msg::Health& m, Row& r, const Context& c) {
   put(r, "stamp_ns", m.stamp_ns());
   put(r, "seq", m.seq());
   put(r, "name", m.name());
-  r.add("state", name_of(m.state()));
+  r.add("state", enum_name(m.state()));
   put(r, "detail", m.detail());
   put(r, "loops_count", std::uint64_t{m.loops().size()});
   put(r, "drops_count", std::uint64_t{m.drops().size()});

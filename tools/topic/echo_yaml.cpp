@@ -35,30 +35,6 @@ std::string yaml_string(const std::string& s) {
   return out + "\"";
 }
 
-std::string enum_name(msg::GuidanceMode m) {
-  switch (m) {
-    case msg::GUIDANCE_IDLE: return "GUIDANCE_IDLE";
-    case msg::GUIDANCE_ACCELERATE: return "GUIDANCE_ACCELERATE";
-    case msg::GUIDANCE_TRANSITION: return "GUIDANCE_TRANSITION";
-    case msg::GUIDANCE_BRAKE: return "GUIDANCE_BRAKE";
-    case msg::GUIDANCE_PID: return "GUIDANCE_PID";
-    case msg::GUIDANCE_HOLD: return "GUIDANCE_HOLD";
-    case msg::GUIDANCE_LAND: return "GUIDANCE_LAND";
-  }
-  // A newer publisher may send an enumerator this build does not know; show it, never guess.
-  return "UNKNOWN(" + std::to_string(static_cast<std::uint32_t>(m)) + ")";
-}
-
-std::string enum_name(msg::HealthState s) {
-  switch (s) {
-    case msg::HEALTH_STARTING: return "HEALTH_STARTING";
-    case msg::HEALTH_OK: return "HEALTH_OK";
-    case msg::HEALTH_DEGRADED: return "HEALTH_DEGRADED";
-    case msg::HEALTH_FAILSAFE: return "HEALTH_FAILSAFE";
-    case msg::HEALTH_ERROR: return "HEALTH_ERROR";
-  }
-  return "UNKNOWN(" + std::to_string(static_cast<std::uint32_t>(s)) + ")";
-}
 
 namespace {
 

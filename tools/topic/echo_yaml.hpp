@@ -1,4 +1,5 @@
 #pragma once
+#include "common/msg_names.hpp"
 // Readable YAML of every topic type: each field by its IDL name, fixed arrays as flow lists,
 // enums by their IDL enumerator name, sequences of structs as block lists.
 
@@ -22,8 +23,6 @@ std::string to_yaml(const msg::Clock& s);
 std::string to_yaml(const msg::StepDone& s);
 
 /// IDL enumerator name ("GUIDANCE_BRAKE"); "UNKNOWN(<n>)" for a value outside the enum.
-std::string enum_name(msg::GuidanceMode m);
-std::string enum_name(msg::HealthState s);
 
 /// A double as YAML: shortest text that reads back to the same value; .nan, .inf, -.inf.
 std::string yaml_number(double v);
