@@ -304,21 +304,20 @@ void add_topic_command(CLI::App& app) {
   list->add_option("--wait", o->wait_s, "s to listen to discovery before printing")->check(CLI::Range(0.1, 60.0));
   list->callback([o] { run_verb([&] { return run_list(*o); }); });
 
-  auto* hz = topic->add_subcommand("hz", "receive rate, interval min/max/std and seq gaps, once a second");
-  add_topic_arg(hz, o);
-  add_common(hz, o);
-  hz->add_option("--window", o->window_s, "s of samples each report covers")->check(CLI::Range(0.1, 600.0));
-  hz->add_option("--count", o->count, "reports to print before exiting (default: until Ctrl-C)")
-      ->check(CLI::PositiveNumber);
-  hz->callback([o] { run_verb([&] { return run_hz(*o); }); });
-
-  auto* delay = topic->add_subcommand("delay", "now - stamp_ns and now - origin_ns (p50/p99/max), once a second");
-  add_topic_arg(delay, o);
-  add_common(delay, o);
-  delay->add_option("--window", o->window_s, "s of samples each report covers")->check(CLI::Range(0.1, 600.0));
-  delay->add_option("--count", o->count, "reports to print before exiting (default: until Ctrl-C)")
-      ->check(CLI::PositiveNumber);
-  delay->callback([o] { run_verb([&] { return run_delay(*o); }); });
+  // hz and delay report on a window of samples once a second.
+  auto add_reporting = [&](const char* name, const char* what) {
+    auto* cmd = topic->add_subcommand(name, what);
+    add_topic_arg(cmd, o);
+    add_common(cmd, o);
+    cmd->add_option("--window", o->window_s, "s of samples each report covers")->check(CLI::Range(0.1, 600.0));
+    cmd->add_option("--count", o->count, "reports to print before exiting (default: until Ctrl-C)")
+        ->check(CLI::PositiveNumber);
+    return cmd;
+  };
+  add_reporting("hz", "receive rate, interval min/max/std and seq gaps, once a second")
+      ->callback([o] { run_verb([&] { return run_hz(*o); }); });
+  add_reporting("delay", "now - stamp_ns and now - origin_ns (p50/p99/max), once a second")
+      ->callback([o] { run_verb([&] { return run_delay(*o); }); });
 
   auto* echo = topic->add_subcommand("echo", "every sample as YAML, separated by ---");
   add_topic_arg(echo, o);
