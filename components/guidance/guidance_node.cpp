@@ -176,6 +176,8 @@ class GuidanceNode {
     sp.thrust_n(out.thrust_n);
     sp.w_WB_B_ff(nan_array<3>());
     sp.source(std::string(controller.name()));
+    sp.writer(ctx_.node.name().substr(0, 31));
+    sp.strength(static_cast<std::uint32_t>(p_.ownership_strength));
     setpoint_pub_->publish(sp);
 
     const GuidanceStatus& s = out.status;
@@ -184,6 +186,7 @@ class GuidanceNode {
     st.stamp_ns(state->stamp_ns());
     st.origin_ns(state->origin_ns());
     st.controller(std::string(controller.name()));
+    st.writer(ctx_.node.name().substr(0, 31));
     st.mode(landing_ ? msg::GUIDANCE_LAND : holding_ ? msg::GUIDANCE_HOLD : to_msg(s.mode));
     st.plan_id(mission_->plan().id);
     st.waypoint_index(static_cast<std::uint32_t>(mission_->index()));
