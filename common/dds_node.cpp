@@ -61,6 +61,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   pqos.name(options_.name);
   participant_ = factory->create_participant(options_.domain_id, pqos);
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
+  guid_prefix_ = participant_->guid().guidPrefix;
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
@@ -112,13 +113,20 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
 }
 
 dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profile,
-                                     dds::DataReaderListener* listener) {
+                                     dds::DataReaderListener* listener, std::uint64_t& joiner_history) {
   dds::DataReaderQos qos;
-  if (!(gated_ && subscriber_->get_datareader_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK) &&
-      subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+  const bool variant =
+      gated_ && subscriber_->get_datareader_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK;
+  if (!variant && subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(options_.qos_file + ": no data_reader profile '" + profile + "' (topic '" +
                    topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
   }
+  // Lockstep variants keep history only so that no sample is lost to a reader that matches
+  // late; the history a late joiner is meant to have is the plain profile's.
+  const bool for_joiners = !variant && qos.durability().kind != dds::VOLATILE_DURABILITY_QOS;
+  joiner_history = for_joiners && qos.history().kind == dds::KEEP_LAST_HISTORY_QOS
+                       ? static_cast<std::uint64_t>(qos.history().depth)
+                       : 0;
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;

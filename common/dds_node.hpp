@@ -68,6 +68,10 @@ class GatedReader {
   virtual int matched_writers() const = 0;
   /// Makes the first `count` arrived samples visible; every arrived sample when count is empty.
   virtual void release(std::optional<std::uint64_t> count) = 0;
+  /// Joining a lockstep run mid-way: from now on only samples with seq >= first_seq count as
+  /// arrived, except the newest ones a late joiner is meant to get (a transient-local profile
+  /// such as "state"); the count starts again from 0. Returns how many of those it keeps.
+  virtual std::uint64_t join(std::optional<std::uint64_t> first_seq) = 0;
 };
 
 template <class T>
@@ -83,6 +87,10 @@ class Node {
   Node& operator=(const Node&) = delete;
 
   const std::string& name() const { return options_.name; }
+  /// True for a sample written by this node's own participant.
+  bool own(const eprosima::fastdds::dds::SampleInfo& info) const {
+    return info.sample_identity.writer_guid().guidPrefix == guid_prefix_;
+  }
   int domain_id() const { return options_.domain_id; }
   DropCounter& drops() { return drops_; }
 
@@ -105,7 +113,7 @@ class Node {
   std::unique_ptr<Subscriber<T>> subscriber(const std::string& topic, const std::string& profile,
                                             std::size_t queue_depth = 64) {
     auto sub = std::unique_ptr<Subscriber<T>>(new Subscriber<T>(*this, topic, queue_depth, gated_));
-    sub->reader_ = create_reader(topic_for<T>(topic), profile, sub.get());
+    sub->reader_ = create_reader(topic_for<T>(topic), profile, sub.get(), sub->joiner_history_);
     sub->subscriber_ = subscriber_;
     return sub;
   }
@@ -137,8 +145,10 @@ class Node {
                                                       const std::function<eprosima::fastdds::dds::TopicDataType*()>& make);
   eprosima::fastdds::dds::DataWriter* create_writer(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
                                                     std::optional<std::int32_t> strength);
+  /// joiner_history: how many past samples the profile hands to a late joiner (0: volatile).
   eprosima::fastdds::dds::DataReader* create_reader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
-                                                    eprosima::fastdds::dds::DataReaderListener* listener);
+                                                    eprosima::fastdds::dds::DataReaderListener* listener,
+                                                    std::uint64_t& joiner_history);
   void add(CountedWriter* w);
   void remove(CountedWriter* w);
   void add(GatedReader* r);
@@ -146,6 +156,7 @@ class Node {
 
   NodeOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastrtps::rtps::GuidPrefix_t guid_prefix_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
@@ -266,6 +277,20 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
     for (const auto& s : ready) make_visible(s);
   }
 
+  std::uint64_t join(std::optional<std::uint64_t> first_seq) override {
+    std::lock_guard lock(mutex_);
+    const std::uint64_t keep = first_seq ? std::min(joiner_history_, *first_seq) : 0;
+    drop_below_ = first_seq ? *first_seq - keep : 0;
+    std::deque<T> news;
+    for (auto& s : pending_) {
+      if (s.seq() >= drop_below_) news.push_back(std::move(s));
+    }
+    pending_.swap(news);
+    released_ = 0;
+    arrived_.store(pending_.size());
+    return keep;
+  }
+
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
@@ -273,11 +298,13 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
       if (!info.valid_data) continue;
       if (gated_) {
         std::lock_guard lock(mutex_);
+        if (sample.seq() < drop_below_ && !node_.own(info)) continue;  // published before this node joined
         pending_.push_back(sample);
+        arrived_.fetch_add(1);
       } else {
         make_visible(sample);
+        arrived_.fetch_add(1);
       }
-      arrived_.fetch_add(1);
       node_.notify_arrival();
     }
   }
@@ -323,6 +350,8 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   std::deque<T> queue_;
   std::deque<T> pending_;
   std::uint64_t released_ = 0;
+  std::uint64_t joiner_history_ = 0;
+  std::uint64_t drop_below_ = 0;
   std::function<void(const T&)> callback_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> arrived_{0};

@@ -134,12 +134,26 @@ bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& coun
 LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : LockstepExecutor(node, options) {
   clock_sub_ = node.subscriber<msg::Clock>(topics::kClock, "lockstep", 1024);
   done_pub_ = node.publisher<msg::StepDone>(topics::kStepDone, "lockstep");
+  if (options.observe_acks) {
+    done_sub_ = node.subscriber<msg::StepDone>(topics::kStepDone, "lockstep", 0);
+    done_sub_->on_sample([this](const msg::StepDone& d) {
+      std::lock_guard lock(acks_mutex_);
+      auto& stamp = acked_[d.participant().to_string()];
+      stamp = std::max<std::uint64_t>(stamp, d.stamp_ns());
+    });
+  }
 }
 
 LockstepFollower::~LockstepFollower() = default;
 
-// Until the first tick: tell the master which topics this node writes and how many writers its
-// readers have matched, so the master starts only when no sample can be lost to discovery.
+void LockstepFollower::end_after_tick(const std::string& participant, std::function<void()> end) {
+  if (!done_sub_) throw LockstepError("lockstep: ending '" + participant + "' needs a follower that observes acks");
+  ending_.emplace_back(participant, std::move(end));
+}
+
+// Until admitted: tell the master which topics this node writes and how many writers its
+// readers have matched, so the master starts (or admits it) only when no sample can be lost to
+// discovery.
 void LockstepFollower::say_hello() {
   msg::StepDone hello;
   hello.stamp_ns(0);
@@ -147,39 +161,91 @@ void LockstepFollower::say_hello() {
   fill(hello.counts(), own_counts(node_), 16);
   fill(hello.matched(), matched_counts(node_), 32);
   fill(hello.readers_matched(), readers_matched(node_), 16);
+  hello.clock_matched(clock_sub_->matched_writers() > 0);
   done_pub_->publish(hello);
 }
 
 void LockstepFollower::spin() {
-  while (!stop_.load() && clock_sub_->received() == 0) {
-    say_hello();
-    node_.wait_for_arrival([&] { return stop_.load() || clock_sub_->received() > 0; }, std::chrono::milliseconds(20));
-  }
+  auto next_hello = std::chrono::steady_clock::now();
+  std::uint64_t seen = 0;
   while (!stop_.load()) {
-    node_.wait_for_arrival([&] { return stop_.load() || clock_sub_->received() > ticks_; }, std::chrono::milliseconds(200));
-    bool more = true;
-    while (more && !stop_.load()) {
-      more = false;
-      std::optional<msg::Clock> tick;
-      clock_sub_->drain([&](const msg::Clock& c) {
-        if (tick) throw LockstepError("lockstep: two ticks pending at once; the master did not wait for StepDone");
-        tick = c;
-      });
-      if (!tick) break;
-      ++ticks_;
-      // Samples released at this tick are received at its time.
-      now_ns_.store(static_cast<std::int64_t>(tick->stamp_ns()));
-      if (!release_inputs(node_, to_map(tick->counts()), options_.timeout, stop_)) return;
-      loops_.run_due(now_ns_.load());
-      msg::StepDone done;
-      done.stamp_ns(tick->stamp_ns());
-      done.participant(node_.name().substr(0, 31));
-      fill(done.counts(), own_counts(node_), 16);
-      done.request_stop(stop_requested_);
-      done_pub_->publish(done);
-      more = true;
+    if (!admitted_ && std::chrono::steady_clock::now() >= next_hello) {
+      say_hello();
+      next_hello = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+    }
+    node_.wait_for_arrival([&] { return stop_.load() || clock_sub_->received() > seen; },
+                           std::chrono::milliseconds(admitted_ ? 200 : 20));
+    std::vector<msg::Clock> ticks;
+    seen += clock_sub_->drain([&](const msg::Clock& c) { ticks.push_back(c); });
+    for (const auto& c : ticks) {
+      if (stop_.load()) return;
+      if (!admitted_) {
+        const auto& a = c.admitted();
+        if (std::none_of(a.begin(), a.end(), [&](const auto& n) { return n.to_string() == node_.name().substr(0, 31); })) {
+          continue;  // a tick of the run before this participant joined it
+        }
+        admitted_ = true;
+        join(c);
+      } else if (c.stamp_ns() <= last_stamp_) {
+        continue;  // the master sent this tick again for a joiner; answered already
+      }
+      step(c);
     }
   }
+}
+
+void LockstepFollower::join(const msg::Clock& tick) {
+  const auto offsets = to_map(tick.join_offsets());
+  const auto first_seq = to_map(tick.join_first_seq());
+  for (auto* r : node_.readers()) {
+    if (is_clock_topic(r->topic())) continue;
+    const auto first = first_seq.find(r->topic());
+    const std::uint64_t kept = r->join(first == first_seq.end() ? std::nullopt : std::optional(first->second));
+    const auto off = offsets.find(r->topic());
+    join_offsets_[r->topic()] = off == offsets.end() ? 0 : off->second - std::min(kept, off->second);
+  }
+}
+
+void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_t stamp_ns) {
+  const bool acked = node_.wait_for_arrival(
+      [&] {
+        std::lock_guard lock(acks_mutex_);
+        const auto it = acked_.find(participant);
+        return stop_.load() || (it != acked_.end() && it->second >= stamp_ns);
+      },
+      options_.timeout);
+  if (!acked && !stop_.load()) {
+    throw LockstepError("lockstep: '" + participant + "' did not acknowledge the tick at " + std::to_string(stamp_ns) +
+                        " ns, so it cannot be ended after it");
+  }
+}
+
+void LockstepFollower::step(const msg::Clock& tick) {
+  ++ticks_;
+  last_stamp_ = tick.stamp_ns();
+  // Samples released at this tick are received at its time.
+  now_ns_.store(static_cast<std::int64_t>(tick.stamp_ns()));
+  auto counts = to_map(tick.counts());
+  for (auto& [topic, n] : counts) {
+    const auto off = join_offsets_.find(topic);
+    if (off != join_offsets_.end()) n -= std::min(n, off->second);
+  }
+  if (!release_inputs(node_, counts, options_.timeout, stop_)) return;
+  loops_.run_due(now_ns_.load());
+  msg::StepDone done;
+  done.stamp_ns(tick.stamp_ns());
+  done.participant(node_.name().substr(0, 31));
+  for (auto& [name, end] : ending_) {
+    wait_for_ack(name, tick.stamp_ns());
+    end();
+    done.leaving().push_back(name.substr(0, 31));
+  }
+  ending_.clear();
+  for (const auto& name : joining_) done.joining().push_back(name.substr(0, 31));
+  joining_.clear();
+  fill(done.counts(), own_counts(node_), 16);
+  done.request_stop(stop_requested_);
+  done_pub_->publish(done);
 }
 
 LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, LockstepOptions options)
@@ -191,26 +257,28 @@ LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, L
 
 LockstepMaster::~LockstepMaster() = default;
 
-std::map<std::string, std::map<std::string, std::uint64_t>> LockstepMaster::wait_for_followers() {
+void LockstepMaster::keep_hello(const msg::StepDone& d) {
+  // A hello still in flight from a participant already ticking says nothing about a later
+  // process of the same name.
+  if (live_.count(d.participant().to_string())) return;
+  hellos_[d.participant().to_string()] =
+      Hello{to_map(d.readers_matched()), to_map(d.matched()), to_map(d.counts()), d.clock_matched()};
+}
+
+std::vector<std::string> LockstepMaster::wait_for_followers() {
   // Start-up handshake: every follower repeats a hello (StepDone at stamp 0) with, per topic it
   // writes, the readers its writer has matched and, per topic it reads, the writers its reader
   // has matched. Discovery is matched from both ends separately, and a sample written before
   // its writer knows a reader is not delivered to it, so ticking starts only when both ends of
   // every writer-reader pair have matched.
-  struct Hello {
-    std::map<std::string, std::uint64_t> writes;     // topic -> readers matched
-    std::map<std::string, std::uint64_t> matched;    // topic -> writers matched
-    std::map<std::string, std::uint64_t> published;  // topic -> samples published (0 before the first tick)
-  };
-  std::map<std::string, Hello> hellos;
   std::string waiting_for;  // the first unmatched pair, for the timeout message
   auto ready = [&] {
-    if (static_cast<int>(hellos.size()) < followers_) {
+    if (static_cast<int>(hellos_.size()) < followers_) {
       waiting_for = "hellos from every follower";
       return false;
     }
-    std::map<std::string, Hello> all = hellos;
-    all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_), {}};
+    std::map<std::string, Hello> all = hellos_;
+    all[node_.name()] = Hello{readers_matched(node_), matched_counts(node_), {}, true};
     std::map<std::string, std::uint64_t> writers, readers;
     for (const auto& [name, h] : all) {
       for (const auto& [topic, n] : h.writes) ++writers[topic];
@@ -239,21 +307,22 @@ std::map<std::string, std::map<std::string, std::uint64_t>> LockstepMaster::wait
   const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
   while (!stop_.load()) {
     done_sub_->drain([&](const msg::StepDone& d) {
-      if (d.stamp_ns() == 0) {
-        hellos[d.participant().to_string()] = Hello{to_map(d.readers_matched()), to_map(d.matched()), to_map(d.counts())};
-      }
+      if (d.stamp_ns() == 0) keep_hello(d);
     });
     if (ready()) {
       // Every topic a follower writes is counted from the first tick on, so not even its first
       // sample reaches a reader before the clock says it was published.
-      std::map<std::string, std::map<std::string, std::uint64_t>> counts;
-      for (const auto& [name, h] : hellos) counts[name] = h.published;
-      return counts;
+      std::vector<std::string> names;
+      for (const auto& [name, h] : hellos_) {
+        live_[name] = h.published;
+        names.push_back(name);
+      }
+      return names;
     }
     if (std::chrono::steady_clock::now() > deadline) {
       std::string names;
-      for (const auto& [name, h] : hellos) names += (names.empty() ? "" : ", ") + name;
-      throw LockstepError("lockstep: " + std::to_string(hellos.size()) + " of " + std::to_string(followers_) +
+      for (const auto& [name, h] : hellos_) names += (names.empty() ? "" : ", ") + name;
+      throw LockstepError("lockstep: " + std::to_string(hellos_.size()) + " of " + std::to_string(followers_) +
                           " followers said hello within the discovery timeout (" + names + "); still waiting for " +
                           waiting_for);
     }
@@ -262,18 +331,107 @@ std::map<std::string, std::map<std::string, std::uint64_t>> LockstepMaster::wait
   return {};
 }
 
+std::vector<std::string> LockstepMaster::admit_joiners() {
+  // A joiner is ready when its clock reader and every reader of its inputs have matched the
+  // live writers; its own first samples reach late-matching readers through the lockstep
+  // profiles' durability.
+  std::map<std::string, std::uint64_t> writers;  // topic -> live writer processes
+  for (const auto& [name, c] : live_) {
+    for (const auto& [topic, n] : c) ++writers[topic];
+  }
+  for (const auto& [topic, n] : own_counts(node_)) ++writers[topic];
+  auto ready = [&](const std::string& name, std::string& why) {
+    const auto h = hellos_.find(name);
+    if (h == hellos_.end()) {
+      why = "no hello yet";
+      return false;
+    }
+    if (!h->second.clock_matched) {
+      why = "its " + std::string(topics::kClock) + " reader has not matched the master";
+      return false;
+    }
+    for (const auto& [topic, n] : h->second.matched) {
+      const auto w = writers.find(topic);
+      if (w != writers.end() && n < w->second) {
+        why = "reading '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(w->second) + " writers matched)";
+        return false;
+      }
+    }
+    return true;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
+  while (!stop_.load()) {
+    done_sub_->drain([&](const msg::StepDone& d) {
+      if (d.stamp_ns() == 0) keep_hello(d);
+    });
+    std::string why;
+    const auto not_ready =
+        std::find_if(announced_.begin(), announced_.end(), [&](const std::string& n) { return !ready(n, why); });
+    if (not_ready == announced_.end()) {
+      std::vector<std::string> admitted;
+      admitted.swap(announced_);
+      for (const auto& name : admitted) live_[name] = {};
+      return admitted;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      throw LockstepError("lockstep: '" + *not_ready + "' was started but is not ready to join within the discovery timeout: " + why);
+    }
+    node_.wait_for_arrival([&] { return stop_.load(); }, std::chrono::milliseconds(5));
+  }
+  return {};
+}
+
+std::map<std::string, std::uint64_t> LockstepMaster::follower_totals() const {
+  std::map<std::string, std::uint64_t> totals = departed_;
+  for (const auto& [name, c] : live_) {
+    for (const auto& [topic, n] : c) totals[topic] += n;
+  }
+  return totals;
+}
+
+void LockstepMaster::fill_join(msg::Clock& clock, const std::vector<std::string>& joiners,
+                               const std::map<std::string, std::uint64_t>& own_before) const {
+  std::map<std::string, std::uint64_t> offsets = follower_totals();
+  for (const auto& [topic, n] : own_before) offsets[topic] += n;
+  std::map<std::string, std::vector<std::pair<std::string, std::uint64_t>>> writers;  // topic -> (writer, count)
+  for (const auto& [name, c] : live_) {
+    if (std::find(joiners.begin(), joiners.end(), name) != joiners.end()) continue;
+    for (const auto& [topic, n] : c) writers[topic].emplace_back(name, n);
+  }
+  for (const auto& [topic, n] : own_before) writers[topic].emplace_back(node_.name(), n);
+  std::map<std::string, std::uint64_t> first_seq;
+  for (const auto& [topic, w] : writers) {
+    if (w.size() == 1) first_seq[topic] = w.front().second;
+  }
+  // A joiner tells history from news by the writer's seq, which needs one writer per topic.
+  for (const auto& name : joiners) {
+    const auto h = hellos_.find(name);
+    if (h == hellos_.end()) continue;
+    for (const auto& [topic, n] : h->second.matched) {
+      const auto w = writers.find(topic);
+      if (w == writers.end() || w->second.size() < 2 || offsets[topic] == 0) continue;
+      std::string names;
+      for (const auto& [writer, count] : w->second) names += (names.empty() ? "" : ", ") + writer;
+      throw LockstepError("lockstep: '" + name + "' joins mid-run reading '" + topic + "', which has " +
+                          std::to_string(w->second.size()) + " writers (" + names +
+                          "); a joiner can only read topics with one writer");
+    }
+  }
+  fill(clock.join_offsets(), offsets, 32);
+  fill(clock.join_first_seq(), first_seq, 32);
+}
+
 void LockstepMaster::spin() {
   // The tick is the fastest loop's period (the plant's rate), so every loop runs on time.
   const std::int64_t period_ns = loops_.min_period_ns();
-  std::map<std::string, std::map<std::string, std::uint64_t>> follower_counts = wait_for_followers();
-  std::map<std::string, std::uint64_t> totals;
-  for (const auto& [name, c] : follower_counts) {
-    for (const auto& [topic, n] : c) totals[topic] += n;
-  }
+  std::vector<std::string> admitted = wait_for_followers();
+  bool first = true;
   for (std::uint64_t k = 1; !stop_.load(); ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * period_ns;
     now_ns_.store(t);
+    const std::map<std::string, std::uint64_t> totals = follower_totals();
     if (!release_inputs(node_, totals, options_.timeout, stop_)) return;
+    const std::map<std::string, std::uint64_t> own_before = own_counts(node_);
     loops_.run_due(t);
 
     std::map<std::string, std::uint64_t> counts = totals;
@@ -281,36 +439,61 @@ void LockstepMaster::spin() {
     msg::Clock clock;
     clock.stamp_ns(static_cast<std::uint64_t>(t));
     fill(clock.counts(), counts, 32);
+    for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
+    if (!first && !admitted.empty()) fill_join(clock, admitted, own_before);
     clock_pub_->publish(clock);  // seq = k - 1
+    first = false;
+    for (const auto& name : admitted) hellos_.erase(name);
 
     std::set<std::string> acked;
+    std::vector<std::string> leaving;
     bool stop_requested = false;
-    const bool complete = node_.wait_for_arrival(
-        [&] {
-          done_sub_->drain([&](const msg::StepDone& d) {
-            if (d.stamp_ns() != static_cast<std::uint64_t>(t)) return;  // a start-up hello still in flight
-            acked.insert(d.participant().to_string());
-            follower_counts[d.participant().to_string()] = to_map(d.counts());
-            stop_requested = stop_requested || d.request_stop();
-          });
-          return stop_.load() || static_cast<int>(acked.size()) >= followers_;
-        },
-        options_.timeout);
+    auto resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
+    bool complete = false;
+    while (!stop_.load()) {
+      complete = node_.wait_for_arrival(
+          [&] {
+            done_sub_->drain([&](const msg::StepDone& d) {
+              if (d.stamp_ns() == 0) return keep_hello(d);
+              if (d.stamp_ns() != static_cast<std::uint64_t>(t)) return;
+              const std::string name = d.participant().to_string();
+              if (!live_.count(name)) return;
+              acked.insert(name);
+              live_[name] = to_map(d.counts());
+              stop_requested = stop_requested || d.request_stop();
+              for (const auto& n : d.leaving()) leaving.push_back(n.to_string());
+              for (const auto& n : d.joining()) announced_.push_back(n.to_string());
+            });
+            return stop_.load() || acked.size() >= live_.size();
+          },
+          std::chrono::milliseconds(100));
+      if (complete || std::chrono::steady_clock::now() > deadline) break;
+      // A joiner's clock reader may match a moment after its first tick was sent (the clock is
+      // volatile); followers ignore a tick they have answered.
+      if (!admitted.empty() && std::chrono::steady_clock::now() > resend_at) {
+        clock_pub_->publish(clock);
+        resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+      }
+    }
     if (stop_.load()) return;
     if (!complete) {
       std::string missing;
-      for (const auto& [name, c] : follower_counts) {
+      for (const auto& [name, c] : live_) {
         if (!acked.count(name)) missing += (missing.empty() ? "" : ", ") + name;
       }
       throw LockstepError("lockstep: tick " + std::to_string(k) + ": " + std::to_string(acked.size()) + " of " +
-                          std::to_string(followers_) + " followers answered" +
+                          std::to_string(live_.size()) + " followers answered" +
                           (missing.empty() ? std::string() : "; silent: " + missing));
     }
-    totals.clear();
-    for (const auto& [name, c] : follower_counts) {
-      for (const auto& [topic, n] : c) totals[topic] += n;
+    for (const auto& name : leaving) {
+      const auto it = live_.find(name);
+      if (it == live_.end()) continue;
+      for (const auto& [topic, n] : it->second) departed_[topic] += n;
+      live_.erase(it);
     }
     if (stop_requested || (end_ns_ > 0 && t >= end_ns_)) break;
+    admitted = announced_.empty() ? std::vector<std::string>{} : admit_joiners();
   }
 }
 

@@ -12,7 +12,9 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,7 @@ class LockstepError : public std::runtime_error {
 struct LockstepOptions {
   std::chrono::nanoseconds timeout{std::chrono::seconds(10)};           // wall time to wait for a sample or ack
   std::chrono::nanoseconds discovery_timeout{std::chrono::seconds(30)};  // master: for the followers to appear
+  bool observe_acks = false;  // follower: watch every participant's StepDone (needed by end_after_tick)
 };
 
 /// Shared by master and follower: loops scheduled in sim time.
@@ -77,6 +80,9 @@ class LockstepExecutor : public Executor {
   std::atomic<std::int64_t> now_ns_{0};
 };
 
+/// A participant may join mid-run (started by the launcher, which announces it with
+/// announce_join): it says hello until the master admits it at a tick boundary, then drops the
+/// samples published before it joined, so that its counts start with the run's at that tick.
 class LockstepFollower final : public LockstepExecutor {
  public:
   LockstepFollower(Node& node, LockstepOptions options = {});
@@ -84,17 +90,36 @@ class LockstepFollower final : public LockstepExecutor {
   void spin() override;
   /// Asks the master to stop after the current tick (sent with this tick's StepDone).
   void request_stop() { stop_requested_ = true; }
+  /// From a loop body: once `participant` has acknowledged this tick, calls end() (which stops
+  /// the process and waits for it), and tells the master it has left. Needs observe_acks.
+  void end_after_tick(const std::string& participant, std::function<void()> end);
+  /// From a loop body: `participant` was started at this tick; the master stops the clock until
+  /// it has said hello and admits it at the next tick, so it joins at the same sim time every run.
+  void announce_join(const std::string& participant) { joining_.push_back(participant); }
   std::uint64_t ticks() const { return ticks_; }
 
  private:
   void say_hello();
+  void join(const msg::Clock& tick);
+  void step(const msg::Clock& tick);
+  void wait_for_ack(const std::string& participant, std::uint64_t stamp_ns);
 
   std::unique_ptr<Subscriber<msg::Clock>> clock_sub_;
   std::unique_ptr<Publisher<msg::StepDone>> done_pub_;
+  std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;  // observe_acks only
+  std::mutex acks_mutex_;
+  std::map<std::string, std::uint64_t> acked_;  // participant -> newest tick stamp it acknowledged
+  std::map<std::string, std::uint64_t> join_offsets_;  // topic -> samples published before this node joined
+  std::vector<std::pair<std::string, std::function<void()>>> ending_;
+  std::vector<std::string> joining_;
+  bool admitted_ = false;
   bool stop_requested_ = false;
+  std::uint64_t last_stamp_ = 0;
   std::uint64_t ticks_ = 0;
 };
 
+/// The set of followers can change at tick boundaries: a follower's StepDone names who left
+/// after that tick (their counts stay in the totals) and who was started (admitted next tick).
 class LockstepMaster final : public LockstepExecutor {
  public:
   /// followers: how many lockstep participants besides the master answer every tick. The tick
@@ -104,13 +129,31 @@ class LockstepMaster final : public LockstepExecutor {
   void spin() override;
 
  private:
-  /// The start-up handshake; returns each follower's published counts (all 0).
-  std::map<std::string, std::map<std::string, std::uint64_t>> wait_for_followers();
+  struct Hello {
+    std::map<std::string, std::uint64_t> writes;     // topic -> readers matched
+    std::map<std::string, std::uint64_t> matched;    // topic -> writers matched
+    std::map<std::string, std::uint64_t> published;  // topic -> samples published (0 before the first tick)
+    bool clock_matched = false;
+  };
+  /// The start-up handshake; returns the names of the followers.
+  std::vector<std::string> wait_for_followers();
+  /// Stops the clock until every announced joiner is ready; returns their names.
+  std::vector<std::string> admit_joiners();
+  void keep_hello(const msg::StepDone& d);
+  /// Per topic, samples published so far by followers, present and departed.
+  std::map<std::string, std::uint64_t> follower_totals() const;
+  /// What a participant joining before this tick's own samples needs (Clock join fields).
+  void fill_join(msg::Clock& clock, const std::vector<std::string>& joiners,
+                 const std::map<std::string, std::uint64_t>& own_before) const;
 
   int followers_;
   std::int64_t end_ns_;
   std::unique_ptr<Publisher<msg::Clock>> clock_pub_;
   std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;
+  std::map<std::string, Hello> hellos_;                            // newest hello per participant
+  std::map<std::string, std::map<std::string, std::uint64_t>> live_;  // follower -> its published counts
+  std::map<std::string, std::uint64_t> departed_;                  // topic -> counts of followers that left
+  std::vector<std::string> announced_;                             // started, not yet admitted
 };
 
 }  // namespace swiftlet

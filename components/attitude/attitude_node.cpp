@@ -7,6 +7,7 @@
 #include "common/time.hpp"
 #include "components/attitude/attitude_node_params.hpp"
 #include "components/attitude/indi_controller.hpp"
+#include "components/attitude/setpoint_arbiter.hpp"
 #include "sim/vehicle_params.hpp"
 
 #include <algorithm>
@@ -17,7 +18,8 @@ namespace {
 
 class AttitudeNode {
  public:
-  AttitudeNode(ComponentContext& ctx, const AttitudeNodeParams& p) : ctx_(ctx), p_(p), indi_(p.indi) {
+  AttitudeNode(ComponentContext& ctx, const AttitudeNodeParams& p)
+      : ctx_(ctx), p_(p), indi_(p.indi), arbiter_(s_to_ns(p.ownership_lease_s)) {
     params::load_file(vehicle_, resolve_deploy_path(p.vehicle_file));
     indi_.reset();
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
@@ -75,12 +77,22 @@ class AttitudeNode {
         ctx_.node.drops().add(topics::kAttitudeSetpoint, "out-of-range");
         return;
       }
-      setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
-      setpoint_.thrust_N = s.thrust_n();
-      setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
-      setpoint_origin_ns_ = s.origin_ns();
-      last_setpoint_ns_ = now_ns;
+      arbiter_.offer(s.writer().to_string(), s.strength(), now_ns, s);
     });
+    const auto owner = arbiter_.owner(now_ns);
+    if (!owner) return;
+    if (*owner != owner_) {
+      ctx_.log->info("{}: following {} (strength {}){}", topics::kAttitudeSetpoint, *owner, arbiter_.heard(*owner).strength,
+                     owner_.empty() ? "" : ", was " + owner_);
+      owner_ = *owner;
+    }
+    const auto& heard = arbiter_.heard(*owner);
+    const msg::AttitudeSetpoint& s = heard.setpoint;
+    setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
+    setpoint_.thrust_N = s.thrust_n();
+    setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
+    setpoint_origin_ns_ = s.origin_ns();
+    last_setpoint_ns_ = heard.t_ns;
   }
 
   void tick(std::int64_t now_ns) {
@@ -147,6 +159,8 @@ class AttitudeNode {
   AttitudeNodeParams p_;
   sim::VehicleParams vehicle_;
   IndiController indi_;
+  SetpointArbiter<msg::AttitudeSetpoint> arbiter_;
+  std::string owner_;  // the setpoint writer followed
   AttitudeSetpoint setpoint_;
   std::uint64_t setpoint_origin_ns_ = 0;
   std::int64_t last_setpoint_ns_ = -1;

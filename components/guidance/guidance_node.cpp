@@ -59,6 +59,7 @@ class GuidanceNode {
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
     status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
+    if (p.peer_wait_s > 0.0) peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
     ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
     ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.rate_hz, p.guidance.controller,
                   p.ownership_strength, p.flightplan_file.empty() ? "" : ", flightplan " + p.flightplan_file);
@@ -75,6 +76,14 @@ class GuidanceNode {
       }
       if (mission_ && mission_->plan().id == plan.id) return;  // the same plan again (transient local)
       pending_ = std::move(plan);
+    });
+  }
+
+  // The newest status of another guidance (a hot standby flying the same flightplan).
+  void take_peer_status() {
+    if (!peer_sub_) return;
+    peer_sub_->drain([&](const msg::GuidanceStatus& st) {
+      if (st.writer().to_string() != ctx_.node.name().substr(0, 31) && st.plan_id() != 0) peer_ = st;
     });
   }
 
@@ -102,12 +111,23 @@ class GuidanceNode {
       ctx_.node.drops().add(topics::kState, "nan");
       return;
     }
-    if (pending_) {
+    take_peer_status();
+    if (pending_ && !mission_ && peer_sub_ && !peer_ && first_estimate_ns_ < 0) first_estimate_ns_ = now_ns;
+    const bool listened = !peer_sub_ || peer_ || (first_estimate_ns_ >= 0 && ns_to_s(now_ns - first_estimate_ns_) >= p_.peer_wait_s);
+    if (pending_ && (mission_ || listened)) {
       mission_.emplace(std::move(*pending_), p_.mission, p_WB);
       pending_.reset();
       for (auto& [name, c] : controllers_) c->reset();
       ctx_.log->info("flying flightplan {}: {} waypoints, {} laps", mission_->plan().id,
                      mission_->plan().waypoints.size(), mission_->plan().laps);
+      if (peer_ && peer_->plan_id() == mission_->plan().id) {
+        if (mission_->resume(peer_->waypoint_index(), peer_->lap(), peer_->flightplan_done())) {
+          ctx_.log->info("continuing at waypoint {} (lap {}) as {} reports", mission_->index(), mission_->lap(),
+                         peer_->writer().to_string());
+        } else {
+          ctx_.node.drops().add(topics::kGuidanceStatus, "peer-progress-out-of-plan");
+        }
+      }
     }
     if (!mission_) {
       ctx_.health.set(msg::HEALTH_STARTING, "waiting for mission/flightplan");
@@ -227,6 +247,9 @@ class GuidanceNode {
   std::unique_ptr<Subscriber<msg::Flightplan>> plan_sub_;
   std::unique_ptr<Publisher<msg::AttitudeSetpoint>> setpoint_pub_;
   std::unique_ptr<Publisher<msg::GuidanceStatus>> status_pub_;
+  std::unique_ptr<Subscriber<msg::GuidanceStatus>> peer_sub_;
+  std::optional<msg::GuidanceStatus> peer_;
+  std::int64_t first_estimate_ns_ = -1;  // ns, first estimate with a flightplan waiting for its start
 };
 
 }  // namespace

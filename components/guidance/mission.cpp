@@ -29,6 +29,17 @@ std::string Flightplan::validate() const {
 Mission::Mission(Flightplan plan, const MissionParams& params, const Eigen::Vector3d& p_start_W)
     : plan_(std::move(plan)), params_(params), leg_start_(p_start_W) {}
 
+bool Mission::resume(std::size_t index, std::uint32_t lap, bool done) {
+  if (index >= plan_.waypoints.size() || lap >= plan_.laps) return false;
+  if (lap > 0 && index < plan_.loop_start) return false;  // the fly-once part is behind a lap > 0
+  if (index > 0) leg_start_ = plan_.waypoints[index - 1].p_W;
+  if (index == plan_.loop_start && lap > 0) leg_start_ = plan_.waypoints.back().p_W;
+  index_ = index;
+  lap_ = lap;
+  done_ = done;
+  return true;
+}
+
 bool Mission::reached(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W) const {
   const Waypoint& w = active();
   const double distance = (p_WB - w.p_W).norm();

@@ -47,6 +47,10 @@ class Mission {
  public:
   Mission(Flightplan plan, const MissionParams& params, const Eigen::Vector3d& p_start_W);
 
+  /// Continues where another guidance (a hot standby) reports the mission to be; false, and no
+  /// change, when index or lap is outside the plan.
+  bool resume(std::size_t index, std::uint32_t lap, bool done);
+
   /// Advances past every waypoint the state has reached; returns true when the active one changed.
   bool update(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W);
 

@@ -111,39 +111,41 @@
     </data_reader>
 
     <!-- Lockstep variants: in lockstep every node uses "<profile>_lockstep" where one exists. The
-         clock protocol counts samples, so none may be lost: reliable, with room for a few ticks. -->
+         clock protocol counts samples, so none may be lost: reliable, with room for a few ticks,
+         and transient local so that a participant joining mid-run (a restarted component) loses
+         none of its first samples to a reader that matches it a moment late. Ownership is
+         shared: DDS would move exclusive ownership at a wall-clock lease expiry, which no
+         lockstep run can reproduce, and would hide the standby's samples from the clock's
+         counts; the attitude loop arbitrates by strength in sim time instead (same rule). -->
     <data_writer profile_name="sensor_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="sensor_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
     <data_writer profile_name="command_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
-        <ownershipStrength><value>10</value></ownershipStrength>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="command_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
     <data_writer profile_name="health_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_writer>
     <data_reader profile_name="health_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>VOLATILE</kind></durability></qos>
+      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
     <!-- lockstep: the clock protocol loses nothing. -->

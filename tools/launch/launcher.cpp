@@ -99,6 +99,13 @@ class Launcher {
   std::int64_t done_at_ns_ = -1;
   std::size_t next_fault_ = 0;
   std::vector<std::pair<std::int64_t, const ComponentSpec*>> pending_restarts_;
+  struct PendingStop {
+    const ComponentSpec* old;
+    const ComponentSpec* replacement;
+    std::chrono::steady_clock::time_point deadline;
+  };
+  std::vector<PendingStop> pending_stops_;  // real-time swaps waiting for the replacement
+  std::map<std::string, std::unique_ptr<Subscriber<msg::Health>>> health_;  // component -> its health
   std::unique_ptr<Subscriber<msg::GuidanceStatus>> status_sub_;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
   std::unique_ptr<Publisher<msg::Flightplan>> plan_pub_;
@@ -234,20 +241,44 @@ void Launcher::apply_fault(const Fault& f) {
   if (f.kind == "start") {
     event("fault", "start " + f.component);
     start(*c);
+    if (follower_) follower_->announce_join(c->name);
     return;
   }
-  std::lock_guard lock(mutex_);
-  for (auto& ch : children_) {
-    if (ch.spec != c || !ch.proc) continue;
-    ch.stopping = true;
-    if (f.kind == "kill") {
-      ch.proc->kill_now();
+  if (f.kind == "swap") {
+    event("fault", "swap " + f.component + " for " + f.to);
+    const ComponentSpec* to = s_.find(f.to);
+    start(*to);
+    if (follower_) {
+      follower_->announce_join(to->name);
     } else {
-      ch.proc->terminate();
+      // Real time: the old one stops once the new one is up (its first Health), so that the
+      // handover gap is the ownership change, not a process start.
+      pending_stops_.push_back({c, to, std::chrono::steady_clock::now() + std::chrono::seconds(10)});
+      return;
     }
-    ch.proc.reset();
+  } else {
+    event("fault", f.kind + " " + f.component);
   }
-  events_.push_back({executor_->now_ns() - t_start_ns_, "fault", f.kind + " " + f.component});
+  auto end_it = [this, c, kill = f.kind == "kill"] {
+    std::lock_guard lock(mutex_);
+    for (auto& ch : children_) {
+      if (ch.spec != c || !ch.proc) continue;
+      ch.stopping = true;
+      if (kill) {
+        ch.proc->kill_now();
+      } else {
+        ch.proc->terminate();
+      }
+      ch.proc.reset();
+    }
+  };
+  // In lockstep the process ends between two ticks, after it has answered this one, so it
+  // leaves the run at the same sim time every run.
+  if (follower_) {
+    follower_->end_after_tick(c->name, end_it);
+  } else {
+    end_it();
+  }
   if (f.kind == "restart") {
     pending_restarts_.push_back({executor_->now_ns(), c});
   } else if (f.kind == "kill" && f.restart_after_s >= 0) {
@@ -266,10 +297,25 @@ void Launcher::tick(std::int64_t now_ns) {
   }
   const double t = ns_to_s(now_ns - t_start_ns_);
   while (next_fault_ < s_.faults.size() && t >= s_.faults[next_fault_].at_s) apply_fault(s_.faults[next_fault_++]);
+  for (auto it = pending_stops_.begin(); it != pending_stops_.end();) {
+    const auto h = health_.find(it->replacement->name);
+    const bool up = h != health_.end() && h->second->received() > 0;
+    if (up || std::chrono::steady_clock::now() > it->deadline) {
+      if (!up) event("swap", it->replacement->name + " published no health within 10 s; stopping " + it->old->name + " anyway");
+      Fault stop;
+      stop.kind = "stop";
+      stop.component = it->old->name;
+      apply_fault(stop);
+      it = pending_stops_.erase(it);
+    } else {
+      ++it;
+    }
+  }
   for (auto it = pending_restarts_.begin(); it != pending_restarts_.end();) {
     if (now_ns >= it->first) {
       event("restart", it->second->name);
       start(*it->second);
+      if (follower_) follower_->announce_join(it->second->name);
       it = pending_restarts_.erase(it);
     } else {
       ++it;
@@ -336,11 +382,11 @@ int Launcher::run() {
   }
   if (lockstep_) {
     for (const auto& f : s_.faults) {
-      if (f.kind == "set") continue;
-      throw params::ParamError(s_.path + ": a " + f.kind + " fault changes the set of lockstep participants, which the clock master fixes at the start; run it with --realtime");
-    }
-    for (const auto& c : s_.components) {
-      if (!c.start) throw params::ParamError(s_.path + ": components." + c.name + ": start: false needs --realtime (lockstep participants are fixed at start)");
+      const ComponentSpec* c = s_.find(f.component);
+      if (f.kind != "set" && c && c->executable == "plant") {
+        throw params::ParamError(s_.path + ": a " + f.kind + " fault on '" + f.component +
+                                 "': in lockstep the plant is the clock master and cannot leave the run; use --realtime");
+      }
     }
   }
   if (!s_.find("recorder")) {
@@ -372,6 +418,7 @@ int Launcher::run() {
     if (lockstep_) {
       LockstepOptions lo;
       lo.timeout = std::chrono::nanoseconds(s_to_ns(o_.lockstep_timeout_s));
+      lo.observe_acks = true;  // kill, stop and restart faults end a process after its ack
       auto f = std::make_unique<LockstepFollower>(node, lo);
       follower_ = f.get();
       executor = std::move(f);
@@ -383,10 +430,7 @@ int Launcher::run() {
     truth_sub_ = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor", 0);
     plan_pub_ = node.publisher<msg::Flightplan>(topics::kFlightplan, "state");
     param_pub_ = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
-    std::vector<std::unique_ptr<Subscriber<msg::Health>>> health;
-    for (const auto& c : s_.components) {
-      if (c.start) health.push_back(node.subscriber<msg::Health>(topics::health(c.name), "health", 0));
-    }
+    for (const auto& c : s_.components) health_[c.name] = node.subscriber<msg::Health>(topics::health(c.name), "health", 0);
     {
       std::lock_guard lock(signal_mutex);
       executor_ = executor.get();
@@ -399,7 +443,8 @@ int Launcher::run() {
     bool discovered = lockstep_;  // the clock master waits for every follower itself
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (!discovered && outcome_.empty() && std::chrono::steady_clock::now() < deadline) {
-      discovered = std::all_of(health.begin(), health.end(), [](const auto& h) { return h->received() > 0; });
+      discovered = std::all_of(s_.components.begin(), s_.components.end(),
+                               [&](const ComponentSpec& c) { return !c.start || health_.at(c.name)->received() > 0; });
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     if (!discovered && outcome_.empty()) end("aborted", "not every component published its health within 30 s");
@@ -426,7 +471,7 @@ int Launcher::run() {
     truth_sub_.reset();
     plan_pub_.reset();
     param_pub_.reset();
-    health.clear();
+    health_.clear();
     executor.reset();  // its clock reader and writer belong to the node
     follower_ = nullptr;
   }

@@ -143,12 +143,12 @@ Scenario load_scenario(const std::string& path) {
     if (!faults.IsSequence()) throw ParamError(path + ": key 'faults' must be a list");
     for (std::size_t i = 0; i < faults.size(); ++i) {
       const std::string where = path + ": faults[" + std::to_string(i) + "]";
-      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "restart_after_s", "set"}, where);
+      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "swap", "to", "restart_after_s", "set"}, where);
       Fault f;
       f.at_s = number(faults[i], "at_s", where, 0.0, 86400.0, 0.0);
-      for (const char* kind : {"kill", "stop", "start", "restart"}) {
+      for (const char* kind : {"kill", "stop", "start", "restart", "swap"}) {
         if (faults[i][kind]) {
-          if (!f.kind.empty()) throw ParamError(where + ": one of kill, stop, start, restart per fault");
+          if (!f.kind.empty()) throw ParamError(where + ": one of kill, stop, start, restart, swap per fault");
           f.kind = kind;
           f.component = faults[i][kind].as<std::string>();
         }
@@ -165,8 +165,19 @@ Scenario load_scenario(const std::string& path) {
         f.component = a.substr(0, dot);
         f.assignment = a.substr(dot + 1);
       }
-      if (f.kind.empty()) throw ParamError(where + ": needs one of kill, stop, start, restart: COMPONENT or set: C.KEY=VALUE");
+      if (f.kind.empty()) {
+        throw ParamError(where + ": needs one of kill, stop, start, restart, swap: COMPONENT or set: C.KEY=VALUE");
+      }
       if (!names.count(f.component)) throw ParamError(where + ": no component named '" + f.component + "'");
+      if (f.kind == "swap") {
+        if (!faults[i]["to"]) throw ParamError(where + ": swap: " + f.component + " needs to: COMPONENT (the one that replaces it)");
+        f.to = faults[i]["to"].as<std::string>();
+        if (!names.count(f.to) || f.to == f.component) {
+          throw ParamError(where + ": to: '" + f.to + "' must name another component of the scenario");
+        }
+      } else if (faults[i]["to"]) {
+        throw ParamError(where + ": to: is only allowed with swap");
+      }
       if (faults[i]["restart_after_s"]) f.restart_after_s = number(faults[i], "restart_after_s", where, 0.0, 86400.0, 0.0);
       s.faults.push_back(f);
     }

@@ -19,9 +19,10 @@ struct ComponentSpec {
 
 struct Fault {
   double at_s = 0.0;                   // s of sim time (lockstep) or wall time since the flight began (real time)
-  std::string kind;                    // kill | stop | start | restart | set
+  std::string kind;                    // kill | stop | start | restart | swap | set
   std::string assignment;              // set: key=value for the component (its runtime parameter service)
   std::string component;
+  std::string to;                      // swap: the component started to replace `component`
   double restart_after_s = -1.0;       // kill: start it again after this long; < 0: never
 };
 

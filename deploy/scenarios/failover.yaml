@@ -1,0 +1,24 @@
+# Hot standby: two guidance processes fly the same flightplan; the attitude loop follows the
+# stronger live one (bang-bang at 20, PID at 10). The primary is killed (SIGKILL) mid-leg; the
+# standby takes over within the ownership lease and finishes the leg; the primary restarts,
+# continues at the waypoint the standby reports, and takes ownership back.
+description: primary guidance killed mid-leg, PID standby takes over, primary restarts and retakes ownership
+flightplan: flightplans/failover.yaml
+controller: bangbang
+timeout_s: 30
+settle_s: 1.0
+arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
+components:
+  plant: {}
+  mocap: {params: params/mocap.yaml}
+  estimator: {params: params/estimator.yaml}
+  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20}}
+  standby:
+    executable: guidance
+    params: params/guidance_indoor.yaml
+    set: {guidance.controller: pid, ownership_strength: 10}
+  attitude: {}
+faults:
+  - {at_s: 2.5, kill: guidance, restart_after_s: 1.0}
+expect:
+  outcome: completed
