@@ -152,6 +152,7 @@ class AttitudeNode {
         ctx_.health.set(msg::HEALTH_OK, out.status == IndiStatus::Saturated ? "tracking (rotors saturated)" : "tracking");
       }
     }
+    cmd.setpoint_writer(owner_);
     cmd_pub_->publish(cmd);
   }
 

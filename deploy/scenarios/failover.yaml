@@ -22,3 +22,13 @@ faults:
   - {at_s: 2.5, kill: guidance, restart_after_s: 1.0}
 expect:
   outcome: completed
+  handovers.length: {min: 2, max: 2}
+  handovers[0].from: guidance
+  handovers[0].to: standby
+  handovers[0].gap_ms: {max: 50}
+  handovers[0].altitude_loss_m: {max: 0.1}
+  handovers[1].to: guidance
+  handovers[1].gap_ms: {max: 50}
+  handovers[1].altitude_loss_m: {max: 0.1}
+  legs[1].min_distance_m: {max: 0.3}
+  legs[2].min_distance_m: {max: 0.3}

@@ -98,3 +98,16 @@ foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints 
       --out ${CMAKE_BINARY_DIR}/test-runs/failsafe/${failsafe})
   set_tests_properties(scenario.${failsafe} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
+
+# Hot standby in lockstep (domains 137-139): the primary guidance is killed mid-leg, the PID
+# standby takes over, the primary restarts and takes ownership back; expectations on the
+# handovers are in the scenario. The same run twice must export byte-identical CSVs, so leaving
+# and joining happen at the same ticks every run.
+add_test(NAME scenario.failover
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml --quiet --domain 137
+    --out ${CMAKE_BINARY_DIR}/test-runs/failover)
+set_tests_properties(scenario.failover PROPERTIES LABELS scenario TIMEOUT 300)
+add_test(NAME scenario.failover.determinism
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-determinism 138 139)
+set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TIMEOUT 300)

@@ -4,6 +4,7 @@
 
 #include "common/cdr.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -112,6 +113,8 @@ void flatten(const msg::AttitudeSetpoint& m, Row& r, const Context&) {
   put(r, "thrust_n", m.thrust_n());
   put(r, "w_WB_B_ff", m.w_WB_B_ff());
   put(r, "source", m.source());
+  put(r, "writer", m.writer());
+  put(r, "strength", m.strength());
 }
 
 void flatten(const msg::GuidanceStatus& m, Row& r, const Context& c) {
@@ -119,6 +122,7 @@ void flatten(const msg::GuidanceStatus& m, Row& r, const Context& c) {
   put(r, "seq", m.seq());
   put(r, "origin_ns", m.origin_ns());
   put(r, "controller", m.controller());
+  put(r, "writer", m.writer());
   r.add("mode", enum_name(m.mode()));
   put(r, "plan_id", m.plan_id());
   put(r, "waypoint_index", m.waypoint_index());
@@ -142,6 +146,7 @@ void flatten(const msg::MotorCommand& m, Row& r, const Context&) {
   put(r, "origin_ns", m.origin_ns());
   put(r, "rotor_speed_radps", m.rotor_speed_radps());
   put(r, "failsafe", m.failsafe());
+  put(r, "setpoint_writer", m.setpoint_writer());
 }
 
 void flatten(const msg::Flightplan& m, Row& r, const Context& c) {
@@ -251,6 +256,15 @@ void export_topic(const recorder::Recording& rec, const std::string& topic, bool
     flatten(m, r, c);
     main.rows.push_back(std::move(r.values));
   });
+  // Two writers on one topic (a hot standby) reach the recorder in either order within a tick;
+  // in lockstep the rows are put in an order of their own, so identical runs export identical
+  // files. Child tables follow their parent's order, so topics with children keep theirs.
+  if (lockstep && header_children.empty()) {
+    std::stable_sort(main.rows.begin(), main.rows.end(), [](const auto& a, const auto& b) {
+      const auto ta = std::stoull(a.front()), tb = std::stoull(b.front());  // recv_ns
+      return ta != tb ? ta < tb : a < b;
+    });
+  }
   out.push_back(std::move(main));
   for (const auto& [field, rows] : header_children) {
     CsvTable t{stem + "_" + field + ".csv", rows.front().names, {}};

@@ -40,10 +40,66 @@ struct LegKey {
   std::uint32_t index;
 };
 
-// First status time at which guidance flew each (lap, waypoint) of the plan.
-std::vector<std::pair<LegKey, std::int64_t>> leg_starts(const RunData& run, std::uint32_t plan_id) {
-  std::vector<std::pair<LegKey, std::int64_t>> out;
+using StatusList = std::vector<Stamped<msg::GuidanceStatus>>;
+
+// With a hot standby two guidance processes report progress; what was flown is the status of
+// the one the attitude loop followed (MotorCommand.setpoint_writer) at the time.
+StatusList owned_status(const RunData& run) {
+  StatusList out;
+  auto m = run.motors.begin();
+  std::string owner;
   for (const auto& s : run.status) {
+    for (; m != run.motors.end() && m->stamp_ns <= s.stamp_ns; ++m) {
+      if (m->msg.setpoint_writer().size() > 0) owner = m->msg.setpoint_writer().to_string();
+    }
+    if (owner.empty() || s.msg.writer().size() == 0 || s.msg.writer().to_string() == owner) out.push_back(s);
+  }
+  return out;
+}
+
+// Every change of the setpoint writer the attitude loop follows. gap_ms: from the old owner's
+// last setpoint to the first command that follows the new one (the longest time without a
+// setpoint from any owner); altitude_loss_m: the most the vehicle sank below its height at
+// that last setpoint, within handover_window_s of the change.
+json handover_metrics(const RunData& run) {
+  constexpr double handover_window_s = 1.0;
+  json out = json::array();
+  std::string owner;
+  for (const auto& c : run.motors) {
+    const std::string writer = c.msg.setpoint_writer().to_string();
+    if (writer.empty() || writer == owner) continue;
+    if (owner.empty()) {
+      owner = writer;
+      continue;
+    }
+    std::int64_t last_ns = -1;
+    for (const auto& s : run.setpoints) {
+      if (s.msg.writer().to_string() == owner && s.stamp_ns <= c.stamp_ns) last_ns = std::max(last_ns, s.stamp_ns);
+    }
+    json h;
+    h["from"] = owner;
+    h["to"] = writer;
+    h["at_s"] = double(c.stamp_ns - run.t0_ns) * 1e-9;
+    h["gap_ms"] = last_ns >= 0 ? json(double(c.stamp_ns - last_ns) * 1e-6) : json(nullptr);
+    double z0 = std::nan(""), z_max = -std::numeric_limits<double>::infinity();
+    const std::int64_t window_end = c.stamp_ns + static_cast<std::int64_t>(handover_window_s * 1e9);
+    for (const auto& t : run.truth) {
+      if (t.stamp_ns < last_ns) continue;
+      if (t.stamp_ns > window_end) break;
+      if (std::isnan(z0)) z0 = t.msg.p_WB()[2];
+      z_max = std::max(z_max, t.msg.p_WB()[2]);  // NED: down is +z
+    }
+    h["altitude_loss_m"] = std::isnan(z0) ? json(nullptr) : json(std::max(0.0, z_max - z0));
+    out.push_back(h);
+    owner = writer;
+  }
+  return out;
+}
+
+// First status time at which guidance flew each (lap, waypoint) of the plan.
+std::vector<std::pair<LegKey, std::int64_t>> leg_starts(const StatusList& status, std::uint32_t plan_id) {
+  std::vector<std::pair<LegKey, std::int64_t>> out;
+  for (const auto& s : status) {
     if (s.msg.plan_id() != plan_id) continue;
     const LegKey k{s.msg.lap(), s.msg.waypoint_index()};
     if (out.empty() || out.back().first.lap != k.lap || out.back().first.index != k.index) out.push_back({k, s.stamp_ns});
@@ -51,8 +107,8 @@ std::vector<std::pair<LegKey, std::int64_t>> leg_starts(const RunData& run, std:
   return out;
 }
 
-std::optional<std::int64_t> done_time(const RunData& run, std::uint32_t plan_id) {
-  for (const auto& s : run.status) {
+std::optional<std::int64_t> done_time(const StatusList& status, std::uint32_t plan_id) {
+  for (const auto& s : status) {
     if (s.msg.plan_id() == plan_id && s.msg.flightplan_done()) return s.stamp_ns;
   }
   return std::nullopt;
@@ -105,8 +161,9 @@ json compute_metrics(const RunData& run) {
 
   if (!run.flightplans.empty() && !run.truth.empty()) {
     const msg::Flightplan& plan = run.flightplans.front();
-    const auto starts = leg_starts(run, plan.plan_id());
-    const auto done = done_time(run, plan.plan_id());
+    const StatusList status = owned_status(run);
+    const auto starts = leg_starts(status, plan.plan_id());
+    const auto done = done_time(status, plan.plan_id());
     const std::int64_t end_ns = run.truth.back().stamp_ns;
     auto truth_at = [&](std::int64_t t) {
       auto it = std::lower_bound(run.truth.begin(), run.truth.end(), t,
@@ -193,6 +250,7 @@ json compute_metrics(const RunData& run) {
     }
   }
 
+  m["handovers"] = handover_metrics(run);
   m["topics"] = topic_metrics(run);
   std::vector<double> e2e;
   if (!run.lockstep()) {
