@@ -1,6 +1,8 @@
 #pragma once
 // Loops. Component code registers its loops on an Executor and never reads a clock itself, so the
-// same code runs in real time (RealTimeExecutor) and, later, stepped by the lockstep clock.
+// same code runs in real time (RealTimeExecutor) and stepped by the lockstep clock. A loop is
+// periodic (add_periodic) or triggered (add_triggered: run on input arrival, with a periodic
+// fallback); either way its body runs on the executor thread, so component state needs no locks.
 
 #include "common/loop_stats.hpp"
 
@@ -19,11 +21,37 @@ namespace swiftlet {
 /// system clock in real time).
 using LoopFn = std::function<void(std::int64_t stamp_ns)>;
 
+/// Wakes one triggered loop (Executor::add_triggered). Cheap to copy. fire() is safe from any
+/// thread, typically a Subscriber::on_sample callback on the DDS listener thread; it only marks
+/// the loop due and wakes the executor thread, which runs the body. A default-constructed trigger,
+/// and the one a lockstep executor returns, does nothing. Do not fire it after its executor is
+/// destroyed (components own the subscribers that fire it and die before the executor).
+class LoopTrigger {
+ public:
+  LoopTrigger() = default;
+  explicit LoopTrigger(std::function<void()> fire) : fire_(std::move(fire)) {}
+  void fire() const {
+    if (fire_) fire_();
+  }
+
+ private:
+  std::function<void()> fire_;
+};
+
 class Executor {
  public:
   virtual ~Executor() = default;
   /// Runs fn at rate_hz, first at the first tick after spin() starts.
   virtual void add_periodic(const std::string& name, double rate_hz, LoopFn fn) = 0;
+  /// Runs fn on the executor thread as soon as possible after the returned trigger fires: a burst
+  /// of fires before the run starts gives one run, a fire during a run gives one more run after
+  /// it, and runs start at most at max_rate_hz (>= rate_hz). Without a fire for 1/rate_hz it runs
+  /// anyway, so timeouts and failsafes in fn keep working when the input stops.
+  /// This default runs fn as a periodic loop at rate_hz and returns a trigger that does nothing.
+  /// That is what lockstep wants: its clock releases inputs once per tick, so a run per due tick
+  /// sees every input and stays deterministic, whereas runs on arrival would depend on thread
+  /// timing. The real-time executor overrides it.
+  virtual LoopTrigger add_triggered(const std::string& name, double rate_hz, double max_rate_hz, LoopFn fn);
   /// Runs loops until stop(); returns after the current loop body finishes.
   virtual void spin() = 0;
   /// Safe from any thread and from a signal-watching thread.
@@ -36,10 +64,13 @@ class Executor {
 };
 
 /// Loops on CLOCK_MONOTONIC at absolute deadlines (no drift); a loop that falls a period or more
-/// behind skips the missed ticks, counted as overruns, instead of bursting to catch up.
+/// behind skips the missed ticks, counted as overruns, instead of bursting to catch up. Triggered
+/// loops run on fire (rate-limited) or 1/rate_hz after their previous run; their LoopStats have
+/// target 0 Hz (event-driven: achieved rate only, no period error).
 class RealTimeExecutor final : public Executor {
  public:
   void add_periodic(const std::string& name, double rate_hz, LoopFn fn) override;
+  LoopTrigger add_triggered(const std::string& name, double rate_hz, double max_rate_hz, LoopFn fn) override;
   void spin() override;
   void stop() override;
   bool stopped() const override { return stop_.load(); }
@@ -47,16 +78,28 @@ class RealTimeExecutor final : public Executor {
   std::vector<LoopReport> take_loop_reports() override;
 
  private:
+  /// A triggered loop's fire flag; shared with its LoopTrigger, guarded by mutex_.
+  struct TriggerState {
+    bool pending = false;
+  };
   struct Loop {
     LoopFn fn;
-    std::int64_t period_ns;
-    std::int64_t next_ns;
+    std::int64_t period_ns;  // periodic: the period; triggered: the fallback period
+    std::int64_t next_ns;    // CLOCK_MONOTONIC ns of the next periodic (or fallback) run
     LoopStats stats;
+    std::shared_ptr<TriggerState> trigger;  // null for periodic loops
+    std::int64_t min_interval_ns = 0;       // triggered: 1/max_rate_hz between run starts
+    std::int64_t last_start_ns = 0;         // triggered: start of the previous run
   };
+  /// When l is next due, CLOCK_MONOTONIC ns (call with mutex_ held).
+  std::int64_t due_ns(const Loop& l) const;
+  void run(Loop& l);
+
   std::vector<Loop> loops_;
   std::atomic<bool> stop_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
+  std::uint64_t fires_ = 0;  // guarded by mutex_: bumped by every fire, so spin() re-plans
 };
 
 }  // namespace swiftlet
