@@ -38,6 +38,11 @@ class LoopTrigger {
   std::function<void()> fire_;
 };
 
+/// A component in event mode (its `trigger: event` parameter) caps its triggered loop at this
+/// multiple of its configured rate: headroom for inputs that arrive together (IMU and mocap)
+/// without letting a flood of samples take the CPU.
+inline constexpr double kEventMaxRateFactor = 4.0;
+
 class Executor {
  public:
   virtual ~Executor() = default;

@@ -28,7 +28,14 @@ class AttitudeNode {
       state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "sensor");
     }
     cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
-    ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    if (p.trigger == "event") {
+      // tick() acts once per IMU stamp, so the IMU sample is the event.
+      const LoopTrigger wake = ctx.executor.add_triggered("attitude", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
+                                                          [this](std::int64_t t) { tick(t); });
+      imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
+    } else {
+      ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    }
     ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.rate_hz, p.attitude_source,
                   p.setpoint_timeout_s);
   }

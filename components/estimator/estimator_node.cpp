@@ -30,7 +30,17 @@ class EstimatorNode {
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor", 64);
     mocap_sub_ = ctx.node.subscriber<msg::MocapPose>(topics::kMocapPose, "sensor", 64);
     state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "sensor");
-    ctx.executor.add_periodic("estimator", p.loop_rate_hz, [this](std::int64_t t) { tick(t); });
+    if (p.trigger == "event") {
+      // Both inputs wake it: an IMU sample is what publishes an estimate; a mocap sample is folded
+      // in at once, so the run on the next IMU sample has only that sample left to do.
+      const LoopTrigger wake = ctx.executor.add_triggered("estimator", p.loop_rate_hz,
+                                                          kEventMaxRateFactor * p.loop_rate_hz,
+                                                          [this](std::int64_t t) { tick(t); });
+      imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
+      mocap_sub_->on_sample([wake](const msg::MocapPose&) { wake.fire(); });
+    } else {
+      ctx.executor.add_periodic("estimator", p.loop_rate_hz, [this](std::int64_t t) { tick(t); });
+    }
     ctx.log->info("{} estimator, model m {} kg, Cd {} kg/s; alpha p {} v {} heading {}; gate {} m + {} m/s; outage {} s",
                   est_.filter().name(), model_.mass_kg, model_.drag_coefficient_kgps,
                   p.estimator.complementary.alpha_position, p.estimator.complementary.alpha_velocity,

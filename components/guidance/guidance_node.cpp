@@ -59,7 +59,14 @@ class GuidanceNode {
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
     status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
-    ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    if (p.trigger == "event") {
+      // Each estimate is acted on once (tick() checks its seq), so a run per estimate is the rate.
+      const LoopTrigger wake = ctx.executor.add_triggered("guidance", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
+                                                          [this](std::int64_t t) { tick(t); });
+      state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
+    } else {
+      ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
+    }
     ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.rate_hz, p.guidance.controller,
                   p.ownership_strength, p.flightplan_file.empty() ? "" : ", flightplan " + p.flightplan_file);
   }

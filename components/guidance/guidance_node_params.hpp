@@ -22,6 +22,7 @@ struct UntrustedParams {
 /// Parameters of the guidance process: the controllers' plus how the node feeds them.
 struct GuidanceNodeParams {
   double rate_hz = 512.0;                 // Hz, control loop rate
+  std::string trigger = "periodic";       // "periodic" (poll at rate_hz) or "event" (on each estimator/state)
   std::string flightplan_file;            // flightplan flown from the start; empty: wait for mission/flightplan
   double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
   int vehicle_id = 0;                     // key of the AttitudeSetpoint instance
@@ -33,6 +34,8 @@ struct GuidanceNodeParams {
   template <class V>
   void visit(V& v) {
     v.number("rate_hz", rate_hz, 10.0, 4000.0, "Hz, control loop rate");
+    v.choice("trigger", trigger, {"periodic", "event"},
+             "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
     v.text("flightplan_file", flightplan_file, "flightplan YAML flown from the start; empty: wait for the topic");
     v.number("state_timeout_s", state_timeout_s, 0.005, 5.0, "s, no setpoint is published from an older estimate");
     v.number("vehicle_id", vehicle_id, 0, 1 << 30, "key of the setpoint instance");

@@ -85,6 +85,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadParam{"PlantSeedNegative", "swiftlet_plant", "imu.seed=-1", {"key 'imu.seed'", "allowed"}},
         BadParam{"PlantVehicleFileMissing", "swiftlet_plant", "vehicle_file=/nonexistent.yaml", {"/nonexistent.yaml: cannot open"}},
         BadParam{"AttitudeSourceNotAllowed", "swiftlet_attitude", "attitude_source=gps", {"key 'attitude_source'", "'gps'", "allowed: truth, estimator"}},
+        BadParam{"AttitudeTriggerNotAllowed", "swiftlet_attitude", "trigger=sometimes", {"key 'trigger'", "'sometimes'", "allowed: periodic, event"}},
+        BadParam{"GuidanceTriggerNotAllowed", "swiftlet_guidance", "trigger=fast", {"key 'trigger'", "'fast'", "allowed: periodic, event"}},
+        BadParam{"EstimatorTriggerNotAllowed", "swiftlet_estimator", "trigger=1", {"key 'trigger'", "'1'", "allowed: periodic, event"}},
         BadParam{"AttitudeFilterCutoffZero", "swiftlet_attitude", "indi.filter_cutoff_hz=0", {"key 'indi.filter_cutoff_hz'", "value 0", "[1, 200]"}},
         BadParam{"AttitudeVectorWrongLength", "swiftlet_attitude", "indi.g1_roll=[1, 2]", {"key 'indi.g1_roll'", "not a list of 4 numbers"}}),
     [](const ::testing::TestParamInfo<BadParam>& param_info) { return std::string(param_info.param.name); });
