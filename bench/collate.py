@@ -185,62 +185,94 @@ def run_info(prefix):
     return m, rc, load(f"{prefix}_procs.json", []), load(f"{prefix}_probe.json", {})
 
 
-m, rc, procs, probe = run_info("rt")
-e2e = m.get("e2e_latency_us", {})
-res["end_to_end"] = {"scenario": rt_scenario, "mode": "realtime, periodic (polling) loops", "launcher_rc": rc,
-                     "outcome": m.get("outcome"), "e2e_latency_us": e2e,
-                     "topics": m.get("topics"), "processes": procs, "health": probe.get("health")}
+MODES = (("rt", "periodic"), ("rt_event", "event"))
+runs = {mode: run_info(prefix) for prefix, mode in MODES}
+
+
+def loop_rows(probe):
+    """(process, loop dict, Health report count, last report stamp) for every loop of the run."""
+    for name, h in sorted((probe.get("health") or {}).items()):
+        for lp in h.get("loops", []):
+            yield name, lp, h
+
+
+def worst_periodic_error(probe):
+    """The largest p99 period error among the run's loops at >= 500 Hz that ran periodically, us."""
+    errs = [lp["period_error_p99_us"] for _, lp, _ in loop_rows(probe) if lp["target_hz"] >= 500]
+    return max(errs) if errs else None
+
+
+res["end_to_end"] = {"scenario": rt_scenario, "modes": {}}
+outcomes = ", ".join(f"{mode}: outcome {r[0].get('outcome', 'n/a')}, launcher exit {r[1]}" for mode, r in runs.items())
 P("")
-P(f"## 3. End to end, real time: `{rt_scenario}` (outcome {m.get('outcome', 'n/a')}, launcher exit {rc})")
+P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
-P("Loops are periodic (each process polls its newest inputs at its own rate); an event-driven mode "
-  "(run on input arrival) does not exist yet, so the event-driven aims below are compared with the periodic figures.")
+P("The same scenario twice in this run: **periodic** (each process polls its newest inputs at its own rate) and "
+  "**event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
+  "estimator runs on each IMU or mocap sample, guidance on each estimate, attitude on each IMU sample). "
+  "Mocap and plant are periodic in both.")
 P("")
-P("| figure | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")
-P("|---|---|---|---|---|---|---|")
-pe_age_count = probe.get("e2e", {}).get("age_us", {}).get("count", "")
-if e2e:
-    r50 = e2e.get("p50", float("nan")) / 150.0
-    r99 = e2e.get("p99", float("nan")) / 500.0
-    P(f"| mocap sample -> motor command that used it (us), periodic | {fmt(e2e.get('p50'))} | {fmt(e2e.get('p99'))} | "
-      f"{fmt(e2e.get('max'))} | {pe_age_count} | p50 150, p99 500 | {fmt(r50, 2)}x, {fmt(r99, 2)}x |")
-    res["end_to_end"]["ratio_p50_over_aim"] = r50
-    res["end_to_end"]["ratio_p99_over_aim"] = r99
-    aims.append(("e2e p50 <= 150 us (event-driven; measured periodic)", f"{fmt(e2e.get('p50'))} us", e2e.get("p50", 1e9) <= 150))
-    aims.append(("e2e p99 <= 500 us (event-driven; measured periodic)", f"{fmt(e2e.get('p99'))} us", e2e.get("p99", 1e9) <= 500))
-pe = probe.get("e2e", {})
-res["end_to_end"]["recording_e2e"] = pe
-for key, label in (("first_use_us", "same, first motor command per mocap sample (recording)"),
-                   ("software_us", "software only: recorder got mocap sample -> recorder got that first motor command")):
-    v = pe.get(key, {})
-    if v.get("count"):
-        P(f"| {label} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | "
-          f"p50 150, p99 500 | {fmt(v['p50'] / 150, 2)}x, {fmt(v['p99'] / 500, 2)}x |")
-for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
-    tm = (m.get("topics") or {}).get(t)
-    if tm and isinstance(tm.get("latency_us"), dict):
-        lu = tm["latency_us"]
-        P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {fmt(lu.get('p50'))} | "
-          f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
-P("")
-P("Loops, from each process's last `Health` in the recording:")
-P("")
-P("| process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) | Health reports recorded, last at t s |")
+P("| figure | mode | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")
 P("|---|---|---|---|---|---|---|---|")
-t0_ns = (probe.get("truth") or {}).get("first_stamp_ns", 0)
+for mode, (m, rc, procs, probe) in runs.items():
+    e2e = m.get("e2e_latency_us", {})
+    pe = probe.get("e2e", {})
+    res["end_to_end"]["modes"][mode] = {"launcher_rc": rc, "outcome": m.get("outcome"), "e2e_latency_us": e2e,
+                                        "recording_e2e": pe, "topics": m.get("topics"), "processes": procs,
+                                        "health": probe.get("health"),
+                                        "worst_periodic_loop_error_p99_us": worst_periodic_error(probe)}
+    if e2e:
+        P(f"| mocap sample -> motor command that used it (us) | {mode} | {fmt(e2e.get('p50'))} | {fmt(e2e.get('p99'))} | "
+          f"{fmt(e2e.get('max'))} | {pe.get('age_us', {}).get('count', '')} | p50 150, p99 500 | "
+          f"{fmt(e2e.get('p50', float('nan')) / 150, 2)}x, {fmt(e2e.get('p99', float('nan')) / 500, 2)}x |")
+    for key, label in (("first_use_us", "same, first motor command per mocap sample (recording)"),
+                       ("software_us", "software only: recorder got mocap sample -> recorder got that first motor command")):
+        v = pe.get(key, {})
+        if v.get("count"):
+            P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | "
+              f"p50 150, p99 500 | {fmt(v['p50'] / 150, 2)}x, {fmt(v['p99'] / 500, 2)}x |")
+    w = worst_periodic_error(probe)
+    P(f"| worst p99 period error of the periodic loops at >= 500 Hz (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
+      f"{fmt(w / 200 if w is not None else None, 2)}x |")
+for mode, (m, rc, procs, probe) in runs.items():
+    for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
+        tm = (m.get("topics") or {}).get(t)
+        if tm and isinstance(tm.get("latency_us"), dict):
+            lu = tm["latency_us"]
+            P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {mode} | {fmt(lu.get('p50'))} | "
+              f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
+ev = runs["event"][0].get("e2e_latency_us", {})
+sw = runs["event"][3].get("e2e", {}).get("software_us", {})
+if ev:
+    aims.append(("e2e p50 <= 150 us (event-driven)", f"{fmt(ev.get('p50'))} us (software only {fmt(sw.get('p50'))})",
+                 ev.get("p50", 1e9) <= 150))
+    aims.append(("e2e p99 <= 500 us (event-driven)", f"{fmt(ev.get('p99'))} us (software only {fmt(sw.get('p99'))})",
+                 ev.get("p99", 1e9) <= 500))
+P("")
+P("Loops, from each process's last `Health` in the recording (target `event`: a triggered loop, which runs on "
+  "input arrival and at its configured rate without input; it has no nominal period, so no period error):")
+P("")
+P("| mode | process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) | Health reports recorded, last at t s |")
+P("|---|---|---|---|---|---|---|---|---|")
 loop_ok = True
-for name, h in sorted((probe.get("health") or {}).items()):
-    for lp in h.get("loops", []):
+for mode, (m, rc, procs, probe) in runs.items():
+    t0_ns = (probe.get("truth") or {}).get("first_stamp_ns", 0)
+    for name, lp, h in loop_rows(probe):
         tgt, ach, err = lp["target_hz"], lp["achieved_hz"], lp["period_error_p99_us"]
-        P(f"| {name} | {lp['name']} | {fmt(tgt)} | {fmt(ach)} | {fmt(ach / tgt if tgt else None, 3)} | {fmt(err)} | "
-          f"{fmt(err / 200.0, 2)}x | {h.get('reports')}, {fmt((h.get('stamp_ns', 0) - t0_ns) * 1e-9, 1)} |")
+        last = f"{h.get('reports')}, {fmt((h.get('stamp_ns', 0) - t0_ns) * 1e-9, 1)}"
+        if tgt:
+            P(f"| {mode} | {name} | {lp['name']} | {fmt(tgt)} | {fmt(ach)} | {fmt(ach / tgt, 3)} | {fmt(err)} | "
+              f"{fmt(err / 200.0, 2)}x | {last} |")
+        else:
+            P(f"| {mode} | {name} | {lp['name']} | event | {fmt(ach)} | | n/a | | {last} |")
         if tgt >= 500 and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
             loop_ok = False
 aims.append(("512 Hz loops with p99 period error < 200 us", "see loops table", loop_ok))
-P("")
-P("Processes (sampled from /proc every 0.25 s while the run lasted):")
-P("")
-procs_table(procs)
+for mode, (m, rc, procs, probe) in runs.items():
+    P("")
+    P(f"Processes, {mode} (sampled from /proc every 0.25 s while the run lasted):")
+    P("")
+    procs_table(procs)
 
 m, rc, procs, probe = run_info("ls")
 sim_t, wall_t = m.get("sim_time_s"), m.get("wall_time_s")
