@@ -209,7 +209,7 @@ P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
 P("The same scenario twice in this run: **periodic** (each process polls its newest inputs at its own rate) and "
   "**event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
-  "estimator runs on each IMU or mocap sample, guidance on each estimate, attitude on each IMU sample). "
+  "estimator runs on each IMU or mocap sample, guidance and attitude on each estimate). "
   "Mocap and plant are periodic in both.")
 P("")
 P("| figure | mode | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")

@@ -29,10 +29,16 @@ class AttitudeNode {
     }
     cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
     if (p.trigger == "event") {
-      // tick() acts once per IMU stamp, so the IMU sample is the event.
+      // tick() acts once per IMU stamp. With the attitude from the estimator, the estimate made
+      // from an IMU sample arrives just after that sample, so it is the event: running on the
+      // IMU sample would fly every cycle on the previous estimate, one IMU period late.
       const LoopTrigger wake = ctx.executor.add_triggered("attitude", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
                                                           [this](std::int64_t t) { tick(t); });
-      imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
+      if (state_sub_) {
+        state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
+      } else {
+        imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
+      }
     } else {
       ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
     }

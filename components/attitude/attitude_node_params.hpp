@@ -9,7 +9,7 @@ namespace swiftlet::attitude {
 /// Parameters of the attitude process: the INDI controller's plus how the node feeds it.
 struct AttitudeNodeParams {
   double rate_hz = 512.0;                              // Hz, control loop rate
-  std::string trigger = "periodic";                    // "periodic" (poll at rate_hz) or "event" (on each IMU sample)
+  std::string trigger = "periodic";                    // "periodic" (poll at rate_hz) or "event" (on each input)
   std::string attitude_source = "estimator";           // where q_WB comes from: "estimator" or "truth" (sim/truth)
   double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
   double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
@@ -21,7 +21,7 @@ struct AttitudeNodeParams {
   void visit(V& v) {
     v.number("rate_hz", rate_hz, 50.0, 4000.0, "Hz, control loop rate");
     v.choice("trigger", trigger, {"periodic", "event"},
-             "periodic: run at the rate on the newest inputs; event: run on each sensors/imu arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
+             "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (sensors/imu with attitude_source truth) (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
     v.choice("attitude_source", attitude_source, {"truth", "estimator"},
              "attitude input: estimator/state, or sim/truth (flying without an estimator, as the demo does)");
     v.number("setpoint_timeout_s", setpoint_timeout_s, 0.005, 5.0,
