@@ -29,7 +29,7 @@ target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude 
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp
-  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp)
+  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
   swiftlet_guidance swiftlet_warnings)

@@ -12,6 +12,37 @@
 
 namespace swiftlet::tools {
 
+std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::ParamOp op, const std::string& key,
+                                   const std::string& value, double timeout_s) {
+  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, ""});
+  auto requests = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
+  auto replies = node.subscriber<msg::ParamReply>(topics::kParamReply, "service", 64);
+  msg::ParamRequest r;
+  r.request_id((static_cast<std::uint64_t>(getpid()) << 32) ^ static_cast<std::uint64_t>(monotonic_ns()));
+  r.target(target);
+  r.op(op);
+  r.key(key);
+  r.value(value);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto next_send = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < deadline) {
+    // Resent until answered: discovery may not have matched the responder's reader when the
+    // first copy went out. Responders answer a repeated request_id without acting again.
+    if (std::chrono::steady_clock::now() >= next_send && requests->matched_subscribers() > 0) {
+      r.stamp_ns(static_cast<std::uint64_t>(system_ns()));
+      requests->publish(r);
+      next_send = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+    }
+    std::optional<msg::ParamReply> answer;
+    replies->drain([&](const msg::ParamReply& a) {
+      if (a.request_id() == r.request_id() && a.responder().to_string() == target) answer = a;
+    });
+    if (answer) return answer;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 struct ParamOptions {
@@ -31,42 +62,18 @@ int run_param(const ParamOptions& o) {
     return params::kParamErrorExitCode;
   }
   const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
-  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, ""});
-  auto requests = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
-  auto replies = node.subscriber<msg::ParamReply>(topics::kParamReply, "service", 64);
-  msg::ParamRequest r;
-  r.request_id((static_cast<std::uint64_t>(getpid()) << 32) ^ static_cast<std::uint64_t>(monotonic_ns()));
-  r.target(component);
-  r.op(o.set ? msg::PARAM_SET : msg::PARAM_GET);
-  r.key(key);
-  r.value(o.value);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
-  auto next_send = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() < deadline) {
-    // Resent until answered: a set is idempotent, and discovery may not have matched the
-    // component's reader when the first copy went out.
-    if (std::chrono::steady_clock::now() >= next_send && requests->matched_subscribers() > 0) {
-      r.stamp_ns(static_cast<std::uint64_t>(system_ns()));
-      requests->publish(r);
-      next_send = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-    }
-    std::optional<msg::ParamReply> answer;
-    replies->drain([&](const msg::ParamReply& a) {
-      if (a.request_id() == r.request_id() && a.responder().to_string() == component) answer = a;
-    });
-    if (answer) {
-      if (!answer->ok()) {
-        std::cerr << "param: " << answer->message().to_string() << "\n";
-        return params::kParamErrorExitCode;
-      }
-      std::cout << o.target << ": " << answer->value().to_string() << "\n";
-      return 0;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto answer = ask(domain, component, o.set ? msg::PARAM_SET : msg::PARAM_GET, key, o.value, o.timeout_s);
+  if (!answer) {
+    std::cerr << "param: no answer from component '" << component << "' on DDS domain " << domain << " within "
+              << o.timeout_s << " s\n";
+    return 1;
   }
-  std::cerr << "param: no answer from component '" << component << "' on DDS domain " << domain << " within "
-            << o.timeout_s << " s\n";
-  return 1;
+  if (!answer->ok()) {
+    std::cerr << "param: " << answer->message().to_string() << "\n";
+    return params::kParamErrorExitCode;
+  }
+  std::cout << o.target << ": " << answer->value().to_string() << "\n";
+  return 0;
 }
 
 }  // namespace

@@ -1,5 +1,10 @@
 #pragma once
+#include "common/messages.hpp"
+
 #include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
 
 namespace swiftlet::tools {
 
@@ -7,5 +12,10 @@ namespace swiftlet::tools {
 /// launch: the component validates a set exactly as at start-up and refuses a bad value with the
 /// same message, changing nothing. Exit codes: 0 done, 2 refused or bad argument, 1 no answer.
 void add_param_command(CLI::App& app);
+
+/// Sends one request on param/request to `target` (repeated until answered) and returns its
+/// reply, or nothing after timeout_s.
+std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::ParamOp op, const std::string& key,
+                                   const std::string& value, double timeout_s);
 
 }  // namespace swiftlet::tools

@@ -1,5 +1,6 @@
 // The swiftlet command line: one executable, one subcommand per verb.
 #include "tools/compare_command.hpp"
+#include "tools/ctl_command.hpp"
 #include "tools/demo_command.hpp"
 #include "tools/export_command.hpp"
 #include "tools/launch/launch_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_compare_command(app);
   swiftlet::tools::add_sweep_command(app);
   swiftlet::tools::add_param_command(app);
+  swiftlet::tools::add_ctl_command(app);
   swiftlet::tools::add_topic_command(app);
   try {
     app.parse(argc, argv);

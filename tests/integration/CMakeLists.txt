@@ -111,3 +111,9 @@ add_test(NAME scenario.failover.determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-determinism 138 139)
 set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TIMEOUT 300)
+
+# `swiftlet ctl` on a running real-time launch (domain 140).
+add_test(NAME scenario.ctl
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
+    ${CMAKE_BINARY_DIR}/test-runs/ctl 140)
+set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120)

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 namespace swiftlet::launch {
@@ -77,6 +78,10 @@ class Launcher {
   void watch_children();
   void tick(std::int64_t now_ns);
   void apply_fault(const Fault& f);
+  bool running(const ComponentSpec* c);
+  /// `swiftlet ctl` requests (real time): applied like faults, answered on param/reply.
+  void take_ctl_requests();
+  std::string ctl(const std::string& command, const std::string& args, bool& ok);
   int finish();
 
   Scenario s_;
@@ -110,6 +115,9 @@ class Launcher {
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
   std::unique_ptr<Publisher<msg::Flightplan>> plan_pub_;
   std::unique_ptr<Publisher<msg::ParamRequest>> param_pub_;
+  std::unique_ptr<Subscriber<msg::ParamRequest>> ctl_sub_;
+  std::unique_ptr<Publisher<msg::ParamReply>> ctl_pub_;
+  std::map<std::uint64_t, msg::ParamReply> ctl_answered_;  // request_id -> reply (requests are resent)
   std::chrono::steady_clock::time_point wall_start_;
   std::chrono::steady_clock::time_point last_progress_;
 };
@@ -286,7 +294,81 @@ void Launcher::apply_fault(const Fault& f) {
   }
 }
 
+bool Launcher::running(const ComponentSpec* c) {
+  std::lock_guard lock(mutex_);
+  return std::any_of(children_.begin(), children_.end(), [&](const Child& ch) { return ch.spec == c && ch.proc; });
+}
+
+std::string Launcher::ctl(const std::string& command, const std::string& args, bool& ok) {
+  ok = false;
+  std::string names;
+  for (const auto& c : s_.components) names += (names.empty() ? "" : ", ") + c.name;
+  std::istringstream in(args);
+  std::string a, b;
+  in >> a >> b;
+  const ComponentSpec* ca = s_.find(a);
+  const ComponentSpec* cb = b.empty() ? nullptr : s_.find(b);
+  if (!ca) return "no component '" + a + "' in scenario " + s_.name + "; allowed: " + names;
+  if (command == "swap" && !cb) return "swap " + a + ": no replacement '" + b + "' in scenario " + s_.name + "; allowed: " + names;
+  if (ca->executable == "plant" || ca->executable == "recorder") {
+    return command + " " + a + ": the " + ca->executable + " cannot be " + (command == "start" ? "started" : "stopped") +
+           " by hand; allowed: the other components";
+  }
+  const bool a_up = running(ca);
+  Fault f;
+  f.kind = command;
+  f.component = a;
+  if (command == "start") {
+    if (a_up) return "start " + a + ": it is running already";
+  } else if (!a_up) {
+    return command + " " + a + ": it is not running";
+  }
+  if (command == "swap") {
+    if (running(cb)) return "swap " + a + " " + b + ": " + b + " is running already";
+    f.to = b;
+  }
+  apply_fault(f);
+  ok = true;
+  return command == "swap" ? "started " + b + "; " + a + " stops once " + b + " publishes its health"
+                           : command + " " + a + ": done";
+}
+
+void Launcher::take_ctl_requests() {
+  if (!ctl_sub_) return;
+  ctl_sub_->drain([&](const msg::ParamRequest& r) {
+    if (r.target().to_string() != "launcher") return;
+    if (const auto it = ctl_answered_.find(r.request_id()); it != ctl_answered_.end()) {
+      ctl_pub_->publish(it->second);  // a resent request: answer again, do not act again
+      return;
+    }
+    msg::ParamReply reply;
+    reply.stamp_ns(static_cast<std::uint64_t>(executor_->now_ns()));
+    reply.request_id(r.request_id());
+    reply.responder("launcher");
+    reply.key(r.key());
+    const std::string command = r.key().to_string();
+    bool ok = false;
+    std::string what;
+    if (r.op() != msg::PARAM_SET || !(command == "swap" || command == "kill" || command == "stop" ||
+                                      command == "start" || command == "restart")) {
+      what = "launcher: '" + command + "' is no command; allowed: swap, kill, stop, start, restart";
+    } else {
+      what = ctl(command, r.value().to_string(), ok);
+      event("ctl", command + " " + r.value().to_string() + (ok ? "" : ": refused: " + what));
+    }
+    reply.ok(ok);
+    if (ok) {
+      reply.value(what);
+    } else {
+      reply.message(what.substr(0, 511));
+    }
+    ctl_answered_[r.request_id()] = reply;
+    ctl_pub_->publish(reply);
+  });
+}
+
 void Launcher::tick(std::int64_t now_ns) {
+  take_ctl_requests();
   if (t_start_ns_ < 0) {
     t_start_ns_ = now_ns;
     msg::Flightplan m = to_msg(plan_);
@@ -430,6 +512,11 @@ int Launcher::run() {
     truth_sub_ = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor", 0);
     plan_pub_ = node.publisher<msg::Flightplan>(topics::kFlightplan, "state");
     param_pub_ = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
+    if (!lockstep_) {
+      // In lockstep the set of participants changes only at the ticks the scenario names.
+      ctl_sub_ = node.subscriber<msg::ParamRequest>(topics::kParamRequest, "service", 32);
+      ctl_pub_ = node.publisher<msg::ParamReply>(topics::kParamReply, "service");
+    }
     for (const auto& c : s_.components) health_[c.name] = node.subscriber<msg::Health>(topics::health(c.name), "health", 0);
     {
       std::lock_guard lock(signal_mutex);
@@ -471,6 +558,8 @@ int Launcher::run() {
     truth_sub_.reset();
     plan_pub_.reset();
     param_pub_.reset();
+    ctl_sub_.reset();
+    ctl_pub_.reset();
     health_.clear();
     executor.reset();  // its clock reader and writer belong to the node
     follower_ = nullptr;

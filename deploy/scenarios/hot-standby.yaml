@@ -1,0 +1,25 @@
+# Swapping guidance by hand in real time: bang-bang flies the failover course; a PID guidance
+# named `pid` is ready but not started. From another terminal (the domain is printed at start):
+#   ./swiftlet ctl swap guidance pid --domain N     start pid, stop guidance once pid is up
+#   ./swiftlet ctl restart pid --domain N           end pid and start it again
+# The recording and metrics.json's handovers show who flew when.
+description: real-time guidance swap by hand (swiftlet ctl), bang-bang primary and a PID replacement
+mode: realtime
+flightplan: flightplans/failover.yaml
+controller: bangbang
+end: duration
+timeout_s: 14
+arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
+components:
+  plant: {}
+  mocap: {params: params/mocap.yaml}
+  estimator: {params: params/estimator.yaml}
+  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20}}
+  pid:
+    executable: guidance
+    params: params/guidance_indoor.yaml
+    set: {guidance.controller: pid, ownership_strength: 10}
+    start: false
+  attitude: {}
+expect:
+  outcome: completed

@@ -1,0 +1,106 @@
+// Lockstep membership in one process: a participant announced mid-run is admitted at the next
+// tick, sees exactly the samples published from its first tick on, and leaves after the tick it
+// acknowledged; the others never miss a sample. Domain 204 (tests/README.md).
+#include "common/lockstep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace {
+
+using namespace swiftlet;
+
+constexpr int kDomain = 204;
+constexpr std::int64_t kTickNs = 1'000'000;  // master loop at 1 kHz
+constexpr std::uint64_t kJoinAt = 20, kLeaveAt = 60, kEndAt = 100;  // ticks
+
+std::uint64_t tick_of(std::int64_t t_ns) { return static_cast<std::uint64_t>(t_ns / kTickNs); }
+
+// A follower process's worth of state: node, executor, one reader and one writer.
+struct Member {
+  std::unique_ptr<Node> node;
+  std::unique_ptr<LockstepFollower> exec;
+  std::unique_ptr<Subscriber<msg::ImuSample>> from_master;
+  std::unique_ptr<Publisher<msg::Health>> out;
+  std::vector<std::uint64_t> seqs;          // seq of every master sample released to it
+  std::vector<std::uint64_t> first_tick;    // tick of its first loop run
+  std::thread thread;
+
+  Member(const std::string& name, bool observe) {
+    node = std::make_unique<Node>(NodeOptions{name, kDomain, ""});
+    LockstepOptions o;
+    o.observe_acks = observe;
+    o.timeout = std::chrono::seconds(20);
+    exec = std::make_unique<LockstepFollower>(*node, o);
+    node->set_gated(true);
+    from_master = node->subscriber<msg::ImuSample>("test/master", "sensor", 1024);
+    out = node->publisher<msg::Health>("test/" + name, "health");
+  }
+  void loop(std::int64_t t) {
+    if (first_tick.empty()) first_tick.push_back(tick_of(t));
+    from_master->drain([&](const msg::ImuSample& s) { seqs.push_back(s.seq()); });
+    msg::Health h;
+    h.stamp_ns(static_cast<std::uint64_t>(t));
+    out->publish(h);
+  }
+  void start() {
+    exec->add_periodic(node->name(), 1000.0, [this](std::int64_t t) { loop(t); });
+    thread = std::thread([this] { exec->spin(); });
+  }
+  void finish() {
+    exec->stop();
+    if (thread.joinable()) thread.join();
+  }
+};
+
+TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
+  Node master_node(NodeOptions{"plant", kDomain, ""});
+  LockstepOptions mo;
+  mo.timeout = std::chrono::seconds(20);
+  LockstepMaster master(master_node, 1, static_cast<std::int64_t>(kEndAt) * kTickNs, mo);
+  master_node.set_gated(true);
+  auto master_pub = master_node.publisher<msg::ImuSample>("test/master", "sensor");
+  master.add_periodic("plant", 1000.0, [&](std::int64_t t) {
+    msg::ImuSample s;
+    s.stamp_ns(static_cast<std::uint64_t>(t));
+    master_pub->publish(s);
+  });
+
+  Member a("a", true);
+  std::unique_ptr<Member> b;
+  auto b_reader = a.node->subscriber<msg::Health>("test/b", "health", 1024);
+  std::vector<std::uint64_t> b_stamps_seen_by_a;
+  a.exec->add_periodic("launcher", 1000.0, [&](std::int64_t t) {
+    b_reader->drain([&](const msg::Health& h) { b_stamps_seen_by_a.push_back(h.stamp_ns()); });
+    const auto k = tick_of(t);
+    if (k == kJoinAt) {
+      b = std::make_unique<Member>("b", false);
+      b->start();
+      a.exec->announce_join("b");
+    }
+    if (k == kLeaveAt) a.exec->end_after_tick("b", [&] { b->finish(); });
+  });
+  a.start();
+  std::thread m([&] { master.spin(); });
+  m.join();
+  a.finish();
+  ASSERT_TRUE(b);
+
+  // The master published seq k-1 at tick k; a sample is released at the tick it was published.
+  ASSERT_EQ(a.seqs.size(), kEndAt);
+  for (std::uint64_t i = 0; i < a.seqs.size(); ++i) EXPECT_EQ(a.seqs[i], i);
+  // b: admitted the tick after its announcement, first sample the one of that tick, no gaps,
+  // and its last tick the one after which it left.
+  ASSERT_EQ(b->first_tick, std::vector<std::uint64_t>{kJoinAt + 1});
+  ASSERT_EQ(b->seqs.size(), kLeaveAt - kJoinAt);
+  for (std::uint64_t i = 0; i < b->seqs.size(); ++i) EXPECT_EQ(b->seqs[i], kJoinAt + i);
+  // a received every sample b published (one per tick it ran), each a tick later.
+  ASSERT_EQ(b_stamps_seen_by_a.size(), kLeaveAt - kJoinAt);
+  EXPECT_EQ(b_stamps_seen_by_a.front(), (kJoinAt + 1) * kTickNs);
+  EXPECT_EQ(b_stamps_seen_by_a.back(), kLeaveAt * kTickNs);
+}
+
+}  // namespace
