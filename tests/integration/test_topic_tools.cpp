@@ -149,9 +149,11 @@ TEST(TopicProfiles, InferredFromTheQosFile) {
   EXPECT_EQ(infer_profile(sig(false, false, true, 0.020), true, profiles, "command"), "command");
   EXPECT_EQ(infer_profile(sig(false, false, true, 0.020), false, profiles, "command"), "command");
   EXPECT_EQ(infer_profile(sig(true, true, false), true, profiles, "state"), "state");
-  EXPECT_EQ(infer_profile(sig(true, false, false), true, profiles, "sensor"), "sensor_lockstep");
+  // The lockstep variants look alike (reliable, transient local, shared) and like state.
+  EXPECT_EQ(infer_profile(sig(true, true, false), true, profiles, "sensor"), "sensor_lockstep");
+  EXPECT_EQ(infer_profile(sig(true, true, false), true, profiles, "command"), "command_lockstep");
+  EXPECT_EQ(infer_profile(sig(true, true, false), true, profiles, "state"), "state");
   EXPECT_EQ(infer_profile(sig(true, false, false), true, profiles, "lockstep"), "lockstep");
-  EXPECT_EQ(infer_profile(sig(true, false, true), true, profiles, "command"), "command_lockstep");
   EXPECT_EQ(infer_profile(sig(true, true, true), true, profiles, ""), "custom(reliable, transient-local, exclusive)");
   EXPECT_EQ(infer_profile(sig(false, false, true, 0.05), true, profiles, "command"),
             "custom(best-effort, volatile, exclusive, deadline 50 ms)");

@@ -133,16 +133,16 @@ TEST(Export, HeadersAndRowsOfEveryType) {
   EXPECT_EQ(table(t, "estimator_state.csv").rows[0].back(), "inf");
   EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").header),
             "recv_ns,vehicle_id,stamp_ns,seq,origin_ns,q_WB_0,q_WB_1,q_WB_2,q_WB_3,thrust_n,w_WB_B_ff_0,w_WB_B_ff_1,"
-            "w_WB_B_ff_2,source");
-  EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").rows[0]), "41,2,0,0,0,1,0,0,0,0,-inf,0,0,bangbang");
+            "w_WB_B_ff_2,source,writer,strength");
+  EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").rows[0]), "41,2,0,0,0,1,0,0,0,0,-inf,0,0,bangbang,,0");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").header),
-            "recv_ns,stamp_ns,seq,origin_ns,controller,mode,plan_id,waypoint_index,lap,flightplan_done,saturated_axis,"
+            "recv_ns,stamp_ns,seq,origin_ns,controller,writer,mode,plan_id,waypoint_index,lap,flightplan_done,saturated_axis,"
             "switch_time_s,arrival_time_s,saturation_angle_rad,lateral_angle_rad,evaluations,reason");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").rows[0]),
-            "51,0,0,0,bangbang-comp,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind");
+            "51,0,0,0,bangbang-comp,,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind");
   EXPECT_EQ(joined(table(t, "attitude_motor_command.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,rotor_speed_radps_0,rotor_speed_radps_1,rotor_speed_radps_2,"
-            "rotor_speed_radps_3,failsafe");
+            "rotor_speed_radps_3,failsafe,setpoint_writer");
   EXPECT_EQ(table(t, "attitude_motor_command.csv").rows[0][7], "0.33333333333333331");
   EXPECT_EQ(joined(table(t, "mission_flightplan.csv").header),
             "recv_ns,stamp_ns,seq,plan_id,laps,loop_start,waypoints_count");

@@ -16,6 +16,8 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <functional>
 #include <stdexcept>
@@ -67,14 +69,22 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
     topic_ = participant_->create_topic(topic, TypeSupportOf<T>::name, dds::TOPIC_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (!topic_ || !subscriber_) throw std::runtime_error("cannot create topic '" + topic + "'");
-    reader_ = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership, late_joiner), this);
-    if (!reader_) throw std::runtime_error("cannot create a reader on '" + topic + "'");
+    readers_[0] = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership, late_joiner), this);
+    if (!readers_[0]) throw std::runtime_error("cannot create a reader on '" + topic + "'");
+    // Command topics are exclusive in real time and shared in lockstep (the _lockstep profiles),
+    // and ownership kind must match: a second, shared reader sees a lockstep launch. A writer
+    // matches one of the two, so no sample arrives twice.
+    if (exclusive_ownership) {
+      readers_[1] = subscriber_->create_datareader(topic_, monitor_reader_qos(false, late_joiner), this);
+      if (!readers_[1]) throw std::runtime_error("cannot create a reader on '" + topic + "'");
+    }
   }
 
   ~MonitorReader() override {
-    if (reader_) {
-      reader_->set_listener(nullptr);
-      subscriber_->delete_datareader(reader_);
+    for (auto* r : readers_) {
+      if (!r) continue;
+      r->set_listener(nullptr);
+      subscriber_->delete_datareader(r);
     }
     if (subscriber_) participant_->delete_subscriber(subscriber_);
     if (topic_) participant_->delete_topic(topic_);
@@ -83,23 +93,26 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
   MonitorReader& operator=(const MonitorReader&) = delete;
 
   /// Writers matched now.
-  int matched_writers() const { return matched_.load(); }
+  int matched_writers() const { return matched_[0].load() + matched_[1].load(); }
   /// Writers seen whose QoS this reader cannot match (a profile this tool does not expect).
-  int incompatible() const { return incompatible_.load(); }
+  int incompatible() const {
+    return readers_[1] ? std::min(incompatible_[0].load(), incompatible_[1].load()) : incompatible_[0].load();
+  }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) callback_(sample_, info);
+    T& sample = sample_[index(reader)];
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) callback_(sample, info);
     }
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+  void on_subscription_matched(eprosima::fastdds::dds::DataReader* reader,
                                const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
-    matched_.store(status.current_count);
+    matched_[index(reader)].store(status.current_count);
   }
-  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
+  void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader* reader,
                                      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override {
-    incompatible_.store(status.total_count);
+    incompatible_[index(reader)].store(status.total_count);
   }
 
  private:
@@ -107,10 +120,12 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
   Callback callback_;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  T sample_;  // reused: the listener thread is the only one that takes
-  std::atomic<int> matched_{0};
-  std::atomic<int> incompatible_{0};
+  std::size_t index(const eprosima::fastdds::dds::DataReader* r) const { return r == readers_[1] ? 1 : 0; }
+
+  std::array<eprosima::fastdds::dds::DataReader*, 2> readers_{};  // [1]: shared twin of an exclusive reader
+  std::array<T, 2> sample_;  // reused per reader: its listener is the only one that takes
+  std::array<std::atomic<int>, 2> matched_{};
+  std::array<std::atomic<int>, 2> incompatible_{};
 };
 
 }  // namespace swiftlet::tools
