@@ -24,6 +24,18 @@ int domain_from_env(int fallback) {
   return static_cast<int>(d);
 }
 
+int participant_id_from_env() {
+  const char* env = std::getenv("SWIFTLET_PARTICIPANT_ID");
+  if (!env || !*env) return -1;
+  char* end = nullptr;
+  const long id = std::strtol(env, &end, 10);
+  if (*end != '\0' || id < 0 || id > kMaxParticipantId) {
+    throw DdsError(std::string("SWIFTLET_PARTICIPANT_ID='") + env + "' is not a participant id; allowed: an integer in [0, " +
+                   std::to_string(kMaxParticipantId) + "]");
+  }
+  return static_cast<int>(id);
+}
+
 std::string default_qos_file() {
   const char* env = std::getenv("SWIFTLET_QOS_FILE");
   if (env && *env) return env;
@@ -59,6 +71,11 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     throw DdsError(options_.qos_file + ": participant profile 'swiftlet_participant' is missing");
   }
   pqos.name(options_.name);
+  // A fixed id per process of a launch: with ids probed at start-up, processes started at once
+  // on a loaded machine were seen to end up on one shared-memory port, after which one of them
+  // never received acknowledgements (its reliable writers filled up).
+  const int id = options_.participant_id >= 0 ? options_.participant_id : participant_id_from_env();
+  if (id >= 0) pqos.wire_protocol().participant_id = id;
   participant_ = factory->create_participant(options_.domain_id, pqos);
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
   guid_prefix_ = participant_->guid().guidPrefix;

@@ -40,7 +40,13 @@ struct NodeOptions {
   std::string name;              // component instance name, also the participant name
   int domain_id = 0;             // DDS domain, [0, 232]
   std::string qos_file;          // Fast DDS XML profiles file
+  int participant_id = -1;       // RTPS participant id, unique per process on a domain; < 0: SWIFTLET_PARTICIPANT_ID, else probed
 };
+
+/// Highest participant id: its ports stay below 65536 on domain 232.
+constexpr int kMaxParticipantId = 60;
+/// The participant id from SWIFTLET_PARTICIPANT_ID (validated), or -1 when unset.
+int participant_id_from_env();
 
 /// The domain id from SWIFTLET_DOMAIN when set (validated), else fallback.
 int domain_from_env(int fallback);

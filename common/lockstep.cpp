@@ -245,7 +245,10 @@ void LockstepFollower::step(const msg::Clock& tick) {
   joining_.clear();
   fill(done.counts(), own_counts(node_), 16);
   done.request_stop(stop_requested_);
-  done_pub_->publish(done);
+  if (!done_pub_->publish(done)) {
+    throw LockstepError("lockstep: " + node_.name() + " could not publish its StepDone for the tick at " +
+                        std::to_string(tick.stamp_ns()) + " ns (writer history full?)");
+  }
 }
 
 LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, LockstepOptions options)
@@ -352,8 +355,11 @@ std::vector<std::string> LockstepMaster::admit_joiners() {
     }
     for (const auto& [topic, n] : h->second.matched) {
       const auto w = writers.find(topic);
-      if (w != writers.end() && n < w->second) {
-        why = "reading '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(w->second) + " writers matched)";
+      if (w == writers.end()) continue;
+      // A reader matches its own participant's writer too.
+      const std::uint64_t need = w->second + (h->second.writes.count(topic) ? 1 : 0);
+      if (n < need) {
+        why = "reading '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(need) + " writers matched)";
         return false;
       }
     }
@@ -441,7 +447,9 @@ void LockstepMaster::spin() {
     fill(clock.counts(), counts, 32);
     for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
     if (!first && !admitted.empty()) fill_join(clock, admitted, own_before);
-    clock_pub_->publish(clock);  // seq = k - 1
+    if (!clock_pub_->publish(clock)) {  // seq = k - 1
+      throw LockstepError("lockstep: could not publish the tick " + std::to_string(k) + " (writer history full?)");
+    }
     first = false;
     for (const auto& name : admitted) hellos_.erase(name);
 
@@ -449,7 +457,9 @@ void LockstepMaster::spin() {
     std::vector<std::string> leaving;
     bool stop_requested = false;
     auto resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-    const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
+    // Longer than a follower waits for its inputs, so a missing sample is reported by the
+    // follower that misses it (naming the topic) rather than as a silent follower here.
+    const auto deadline = std::chrono::steady_clock::now() + options_.timeout * 3 / 2;
     bool complete = false;
     while (!stop_.load()) {
       complete = node_.wait_for_arrival(

@@ -148,16 +148,34 @@
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
 
-    <!-- lockstep: the clock protocol loses nothing. -->
+    <!-- lockstep: the clock protocol loses nothing. A reliable writer keeps every sample a
+         matched reader has not acknowledged, and a killed process's readers stay matched until
+         its participant lease (3 s) expires: with the default limit (5000 samples) and with keep
+         last 1024 the master's clock writer filled up and failed within that time here (about
+         one failover run in five, three launches on two cores). Room for 20000 ticks outlasts
+         the lease at any tick rate this machine reaches; live readers acknowledge within ticks,
+         so the history stays short in every other case. -->
     <data_writer profile_name="lockstep">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>20000</max_samples>
+          <max_samples_per_instance>20000</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <data_reader profile_name="lockstep">
-      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>20000</max_samples>
+          <max_samples_per_instance>20000</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>

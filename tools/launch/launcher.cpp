@@ -111,6 +111,7 @@ class Launcher {
   };
   std::vector<PendingStop> pending_stops_;  // real-time swaps waiting for the replacement
   std::map<std::string, std::unique_ptr<Subscriber<msg::Health>>> health_;  // component -> its health
+  int next_participant_id_ = 1;  // the launcher is 0
   std::unique_ptr<Subscriber<msg::GuidanceStatus>> status_sub_;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub_;
   std::unique_ptr<Publisher<msg::Flightplan>> plan_pub_;
@@ -174,7 +175,12 @@ void Launcher::event(const std::string& kind, const std::string& detail) {
 }
 
 void Launcher::start(const ComponentSpec& c) {
-  auto proc = std::make_unique<ChildProcess>(argv_for(c), std::map<std::string, std::string>{},
+  // Participant ids: the launcher 0, then one per process started, never reused: the peers of a
+  // killed process keep its shared-memory port open until its lease expires, and a new process
+  // on that port was seen not to hear from them. Past the last id, Fast DDS probes for one.
+  std::map<std::string, std::string> env;
+  if (next_participant_id_ <= kMaxParticipantId) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(next_participant_id_++);
+  auto proc = std::make_unique<ChildProcess>(argv_for(c), env,
                                              logs_ + "/" + c.name + ".out");
   std::lock_guard lock(mutex_);
   for (auto& ch : children_) {
@@ -496,7 +502,7 @@ int Launcher::run() {
     end("interrupted", "SIGINT/SIGTERM to the launcher");
   });
   {
-    Node node(NodeOptions{"launcher", domain_, ""});
+    Node node(NodeOptions{"launcher", domain_, "", 0});
     if (lockstep_) {
       LockstepOptions lo;
       lo.timeout = std::chrono::nanoseconds(s_to_ns(o_.lockstep_timeout_s));

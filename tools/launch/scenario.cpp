@@ -1,5 +1,6 @@
 #include "tools/launch/scenario.hpp"
 
+#include "common/dds_node.hpp"
 #include "common/params.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -137,6 +138,11 @@ Scenario load_scenario(const std::string& path) {
   }
   if (std::count_if(s.components.begin(), s.components.end(), [](const auto& c) { return c.executable == "plant"; }) != 1) {
     throw ParamError(path + ": components: exactly one component must be the plant (executable: plant)");
+  }
+  // A fixed DDS participant id each at start, the launcher's 0 and the recorder's among them.
+  if (static_cast<int>(s.components.size()) + 2 > kMaxParticipantId) {
+    throw ParamError(path + ": components: " + std::to_string(s.components.size()) + " components; allowed: at most " +
+                     std::to_string(kMaxParticipantId - 2));
   }
 
   if (const YAML::Node faults = root["faults"]; faults.IsDefined()) {
