@@ -260,6 +260,12 @@ LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, L
 
 LockstepMaster::~LockstepMaster() = default;
 
+void LockstepMaster::drain_hellos() {
+  done_sub_->drain([&](const msg::StepDone& d) {
+    if (d.stamp_ns() == 0) keep_hello(d);
+  });
+}
+
 void LockstepMaster::keep_hello(const msg::StepDone& d) {
   // A hello still in flight from a participant already ticking says nothing about a later
   // process of the same name.
@@ -309,9 +315,7 @@ std::vector<std::string> LockstepMaster::wait_for_followers() {
   };
   const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
   while (!stop_.load()) {
-    done_sub_->drain([&](const msg::StepDone& d) {
-      if (d.stamp_ns() == 0) keep_hello(d);
-    });
+    drain_hellos();
     if (ready()) {
       // Every topic a follower writes is counted from the first tick on, so not even its first
       // sample reaches a reader before the clock says it was published.
@@ -367,9 +371,7 @@ std::vector<std::string> LockstepMaster::admit_joiners() {
   };
   const auto deadline = std::chrono::steady_clock::now() + options_.discovery_timeout;
   while (!stop_.load()) {
-    done_sub_->drain([&](const msg::StepDone& d) {
-      if (d.stamp_ns() == 0) keep_hello(d);
-    });
+    drain_hellos();
     std::string why;
     const auto not_ready =
         std::find_if(announced_.begin(), announced_.end(), [&](const std::string& n) { return !ready(n, why); });

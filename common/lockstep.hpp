@@ -140,6 +140,7 @@ class LockstepMaster final : public LockstepExecutor {
   /// Stops the clock until every announced joiner is ready; returns their names.
   std::vector<std::string> admit_joiners();
   void keep_hello(const msg::StepDone& d);
+  void drain_hellos();
   /// Per topic, samples published so far by followers, present and departed.
   std::map<std::string, std::uint64_t> follower_totals() const;
   /// What a participant joining before this tick's own samples needs (Clock join fields).

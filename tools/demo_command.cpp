@@ -122,7 +122,7 @@ int run_demo(const DemoOptions& o) {
   Node node(NodeOptions{"demo", domain, ""});
   auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
   auto truth_sub = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
-  auto state_sub = node.subscriber<msg::StateEstimate>(topics::kState, "sensor", 0);
+  auto state_sub = node.subscriber<msg::StateEstimate>(topics::kState, "estimate", 0);
 
   auto child_died = [&]() -> std::string {
     for (auto& c : children) {

@@ -59,7 +59,7 @@ const KnownTopic& require_topic(const std::string& topic) {
 }
 
 // Command topics use exclusive ownership; a shared-ownership reader would not match them.
-bool exclusive_ownership(const KnownTopic& t) { return t.profile == "command"; }
+bool exclusive_ownership(const KnownTopic& t) { return t.profile == "command" || t.profile == "estimate"; }
 // State topics (the flightplan) are published on change and kept by their writers for late joiners.
 bool late_joiner(const KnownTopic& t) { return t.profile == "state"; }
 

@@ -3,11 +3,11 @@
 
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
+#include "common/ownership_arbiter.hpp"
 #include "common/paths.hpp"
 #include "common/time.hpp"
 #include "components/attitude/attitude_node_params.hpp"
 #include "components/attitude/indi_controller.hpp"
-#include "components/attitude/setpoint_arbiter.hpp"
 #include "sim/vehicle_params.hpp"
 
 #include <algorithm>
@@ -19,7 +19,11 @@ namespace {
 class AttitudeNode {
  public:
   AttitudeNode(ComponentContext& ctx, const AttitudeNodeParams& p)
-      : ctx_(ctx), p_(p), indi_(p.indi), arbiter_(s_to_ns(p.ownership_lease_s)) {
+      : ctx_(ctx),
+        p_(p),
+        indi_(p.indi),
+        arbiter_(s_to_ns(p.ownership_lease_s)),
+        state_arbiter_(s_to_ns(p.ownership_lease_s)) {
     params::load_file(vehicle_, resolve_deploy_path(p.vehicle_file));
     indi_.reset();
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
@@ -27,7 +31,7 @@ class AttitudeNode {
     if (p.attitude_source == "truth") {
       truth_sub_ = ctx.node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
     } else {
-      state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "sensor");
+      state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
     }
     cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
     if (p.trigger == "event") {
@@ -50,8 +54,9 @@ class AttitudeNode {
 
  private:
 
-  // The newest attitude and the mocap stamp it depends on, if it is usable.
-  bool read_attitude(Eigen::Quaterniond& q_WB, std::uint64_t& origin_ns, std::int64_t& stamp_ns) {
+  // The newest attitude (of the estimator that owns estimator/state) and the mocap stamp it
+  // depends on, if it is usable.
+  bool read_attitude(std::int64_t now_ns, Eigen::Quaterniond& q_WB, std::uint64_t& origin_ns, std::int64_t& stamp_ns) {
     std::array<double, 4> q{};
     if (truth_sub_) {
       const auto s = truth_sub_->latest();
@@ -61,8 +66,11 @@ class AttitudeNode {
       origin_ns = 0;
       vz_mps_ = s->v_WB_W()[2];
     } else {
-      const auto s = state_sub_->latest();
-      if (!s) return false;
+      state_sub_->drain(
+          [&](const msg::StateEstimate& e) { state_arbiter_.offer(e.writer().to_string(), e.strength(), now_ns, e); });
+      const auto owner = state_arbiter_.owner(now_ns);
+      if (!owner) return false;
+      const msg::StateEstimate* s = &state_arbiter_.heard(*owner).sample;
       q = s->q_WB();
       stamp_ns = static_cast<std::int64_t>(s->stamp_ns());
       origin_ns = s->origin_ns();
@@ -100,7 +108,7 @@ class AttitudeNode {
       owner_ = *owner;
     }
     const auto& heard = arbiter_.heard(*owner);
-    const msg::AttitudeSetpoint& s = heard.setpoint;
+    const msg::AttitudeSetpoint& s = heard.sample;
     setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
     setpoint_.thrust_N = s.thrust_n();
     setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
@@ -114,7 +122,7 @@ class AttitudeNode {
     Eigen::Quaterniond q_WB;
     std::uint64_t state_origin_ns = 0;
     std::int64_t attitude_stamp_ns = 0;
-    const bool have_attitude = read_attitude(q_WB, state_origin_ns, attitude_stamp_ns);
+    const bool have_attitude = read_attitude(now_ns, q_WB, state_origin_ns, attitude_stamp_ns);
     if (!imu || !have_attitude) {
       ctx_.health.set(msg::HEALTH_STARTING, !imu ? "waiting for sensors/imu" : "waiting for a usable attitude");
       return;
@@ -173,7 +181,8 @@ class AttitudeNode {
   AttitudeNodeParams p_;
   sim::VehicleParams vehicle_;
   IndiController indi_;
-  SetpointArbiter<msg::AttitudeSetpoint> arbiter_;
+  OwnershipArbiter<msg::AttitudeSetpoint> arbiter_;
+  OwnershipArbiter<msg::StateEstimate> state_arbiter_;
   std::string owner_;  // the setpoint writer followed
   AttitudeSetpoint setpoint_;
   std::uint64_t setpoint_origin_ns_ = 0;

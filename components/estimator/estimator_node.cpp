@@ -29,7 +29,7 @@ class EstimatorNode {
       : ctx_(ctx), p_(p), model_(load_model(p.vehicle_file)), est_(p.estimator, model_) {
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor", 64);
     mocap_sub_ = ctx.node.subscriber<msg::MocapPose>(topics::kMocapPose, "sensor", 64);
-    state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "sensor");
+    state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "estimate", p.ownership_strength);
     if (p.trigger == "event") {
       // Both inputs wake it: an IMU sample is what publishes an estimate; a mocap sample is folded
       // in at once, so the run on the next IMU sample has only that sample left to do.
@@ -97,6 +97,8 @@ class EstimatorNode {
     out.w_WB_B(to_array(e.filter.w_WB_B));
     out.position_trusted(e.position_trusted);
     out.mocap_age_s(e.mocap_age_s);
+    out.writer(ctx_.node.name().substr(0, 31));
+    out.strength(static_cast<std::uint32_t>(p_.ownership_strength));
     state_pub_->publish(out);
   }
 

@@ -10,6 +10,7 @@ struct EstimatorNodeParams {
   double loop_rate_hz = 1024.0;                      // Hz, polling loop; one estimate per new IMU sample batch
   std::string vehicle_file = "vehicles/bebop.yaml";  // mass, drag coefficient and gravity of the path model
   std::string trigger = "periodic";                  // "periodic" (poll at loop_rate_hz) or "event" (on IMU/mocap)
+  int ownership_strength = 20;                       // exclusive-ownership strength of the estimator/state writer
   EstimatorParams estimator;
 
   template <class V>
@@ -19,6 +20,8 @@ struct EstimatorNodeParams {
              "data (twice the IMU rate keeps the added delay under half an IMU period)");
     v.choice("trigger", trigger, {"periodic", "event"},
              "periodic: run at the rate on the newest inputs; event: run on each sensors/imu or mocap/pose arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
+    v.number("ownership_strength", ownership_strength, 0, 1 << 30,
+             "exclusive-ownership strength of estimator/state (primary 20, a hot standby 10)");
     v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass_kg, drag_coefficient_kgps, gravity_mps2)");
     v.group("estimator", estimator);
   }

@@ -3,6 +3,7 @@
 
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
+#include "common/ownership_arbiter.hpp"
 #include "common/paths.hpp"
 #include "common/time.hpp"
 #include "components/guidance/controller.hpp"
@@ -48,14 +49,15 @@ msg::GuidanceMode to_msg(Mode m) {
 
 class GuidanceNode {
  public:
-  GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p) : ctx_(ctx), p_(p) {
+  GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p)
+      : ctx_(ctx), p_(p), state_arbiter_(s_to_ns(p.ownership_lease_s)) {
     for (const char* variant : {"bangbang", "bangbang-comp", "pid"}) {
       GuidanceParams gp = p.guidance;
       gp.controller = variant;
       controllers_[variant] = make_controller(gp);
     }
     if (!p.flightplan_file.empty()) pending_ = load_flightplan(resolve_deploy_path(p.flightplan_file));
-    state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "sensor");
+    state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
     status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
@@ -100,7 +102,10 @@ class GuidanceNode {
 
   void tick(std::int64_t now_ns) {
     take_flightplans();
-    const auto state = state_sub_->latest();
+    state_sub_->drain(
+        [&](const msg::StateEstimate& e) { state_arbiter_.offer(e.writer().to_string(), e.strength(), now_ns, e); });
+    const auto owner = state_arbiter_.owner(now_ns);
+    const msg::StateEstimate* state = owner ? &state_arbiter_.heard(*owner).sample : nullptr;
     if (!state) {
       ctx_.health.set(msg::HEALTH_STARTING, "waiting for estimator/state");
       return;
@@ -109,8 +114,9 @@ class GuidanceNode {
       ctx_.health.set(msg::HEALTH_DEGRADED, "estimator/state stale: no setpoints");
       return;
     }
-    if (state->seq() == last_state_seq_ && have_state_) return;  // act on each estimate once
+    if (state->seq() == last_state_seq_ && *owner == last_state_writer_ && have_state_) return;  // each estimate once
     last_state_seq_ = state->seq();
+    last_state_writer_ = *owner;
     have_state_ = true;
     const Eigen::Vector3d p_WB = to_eigen(state->p_WB());
     const Eigen::Vector3d v_WB_W = to_eigen(state->v_WB_W());
@@ -248,6 +254,8 @@ class GuidanceNode {
   double hold_since_s_ = 0.0;
   double hold_yaw_rad_ = 0.0;
   Eigen::Vector3d hold_p_W_ = Eigen::Vector3d::Zero();
+  OwnershipArbiter<msg::StateEstimate> state_arbiter_;  // which estimator is followed (hot standby)
+  std::string last_state_writer_;
   std::uint64_t last_state_seq_ = 0;
   bool have_state_ = false;
   std::unique_ptr<Subscriber<msg::StateEstimate>> state_sub_;

@@ -27,7 +27,8 @@ struct GuidanceNodeParams {
   double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
   int vehicle_id = 0;                     // key of the AttitudeSetpoint instance
   int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
-  double peer_wait_s = 0.05;              // s, how long a starting guidance listens for a peer's progress
+  double ownership_lease_s = 0.02;        // s, an estimator silent this long loses estimator/state
+  double peer_wait_s = 0.0;               // s, how long a starting guidance listens for a peer's progress (hot standby)
   MissionParams mission;
   UntrustedParams untrusted;
   GuidanceParams guidance;
@@ -42,6 +43,8 @@ struct GuidanceNodeParams {
     v.number("vehicle_id", vehicle_id, 0, 1 << 30, "key of the setpoint instance");
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,
              "exclusive-ownership strength of guidance/attitude_setpoint (primary 20, standby 10)");
+    v.number("ownership_lease_s", ownership_lease_s, 0.001, 5.0,
+             "s, an estimator not heard for this long loses estimator/state to the next strongest (hot standby)");
     v.number("peer_wait_s", peer_wait_s, 0.0, 5.0,
              "s a starting guidance listens to guidance/status for another guidance flying the same flightplan, "
              "to continue at its waypoint (a restarted hot standby) instead of starting over; 0: never");

@@ -32,7 +32,7 @@ class RecorderNode {
     add<msg::GroundTruth>(topics::kTruth, "sensor");
     add<msg::ImuSample>(topics::kImu, "sensor");
     add<msg::MocapPose>(topics::kMocapPose, "sensor");
-    add<msg::StateEstimate>(topics::kState, "sensor");
+    add<msg::StateEstimate>(topics::kState, "estimate");
     add<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
     add<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
     add<msg::MotorCommand>(topics::kMotorCommand, "command");

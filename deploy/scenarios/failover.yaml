@@ -12,11 +12,11 @@ components:
   plant: {}
   mocap: {params: params/mocap.yaml}
   estimator: {params: params/estimator.yaml}
-  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20}}
+  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20, peer_wait_s: 0.05}}
   standby:
     executable: guidance
     params: params/guidance_indoor.yaml
-    set: {guidance.controller: pid, ownership_strength: 10}
+    set: {guidance.controller: pid, ownership_strength: 10, peer_wait_s: 0.05}
   attitude: {}
 faults:
   - {at_s: 2.5, kill: guidance, restart_after_s: 1.0}

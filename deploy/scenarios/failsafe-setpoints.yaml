@@ -1,6 +1,6 @@
 # Failsafe: guidance is killed while the vehicle hovers at its target. The attitude loop sees its
 # setpoints go stale, levels at hover thrust for 1 s, then descends at 0.5 m/s and lands.
-# Killing a process needs real time (a lockstep participant cannot leave).
+# Real time, so that the attitude loop sees the setpoints stop as a flight computer would.
 description: guidance killed in flight; the attitude loop levels, hovers, descends and lands
 mode: realtime
 flightplan: flightplans/forward.yaml

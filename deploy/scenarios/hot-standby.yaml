@@ -14,11 +14,11 @@ components:
   plant: {}
   mocap: {params: params/mocap.yaml}
   estimator: {params: params/estimator.yaml}
-  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20}}
+  guidance: {params: params/guidance_indoor.yaml, set: {ownership_strength: 20, peer_wait_s: 0.05}}
   pid:
     executable: guidance
     params: params/guidance_indoor.yaml
-    set: {guidance.controller: pid, ownership_strength: 10}
+    set: {guidance.controller: pid, ownership_strength: 10, peer_wait_s: 0.05}
     start: false
   attitude: {}
 expect:

@@ -117,3 +117,10 @@ add_test(NAME scenario.ctl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
     ${CMAKE_BINARY_DIR}/test-runs/ctl 140)
 set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120)
+
+# Hot-standby estimator in lockstep (domain 141): the primary estimator is killed mid-leg and the
+# standby's estimate is followed; the flight completes.
+add_test(NAME scenario.estimator-failover
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/estimator-failover.yaml --quiet --domain 141
+    --out ${CMAKE_BINARY_DIR}/test-runs/estimator-failover)
+set_tests_properties(scenario.estimator-failover PROPERTIES LABELS scenario TIMEOUT 300)

@@ -129,8 +129,9 @@ TEST(Export, HeadersAndRowsOfEveryType) {
   EXPECT_EQ(joined(table(t, "mocap_pose.csv").rows[0]), "21,20,0,20,3,nan,nan,nan,nan,nan,nan,nan,0");
   EXPECT_EQ(joined(table(t, "estimator_state.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,p_WB_0,p_WB_1,p_WB_2,v_WB_W_0,v_WB_W_1,v_WB_W_2,a_WB_W_0,a_WB_W_1,a_WB_W_2,"
-            "q_WB_0,q_WB_1,q_WB_2,q_WB_3,w_WB_B_0,w_WB_B_1,w_WB_B_2,position_trusted,mocap_age_s");
-  EXPECT_EQ(table(t, "estimator_state.csv").rows[0].back(), "inf");
+            "q_WB_0,q_WB_1,q_WB_2,q_WB_3,w_WB_B_0,w_WB_B_1,w_WB_B_2,position_trusted,mocap_age_s,writer,strength");
+  const auto& state_row = table(t, "estimator_state.csv").rows[0];
+  EXPECT_EQ(state_row[state_row.size() - 3], "inf");
   EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").header),
             "recv_ns,vehicle_id,stamp_ns,seq,origin_ns,q_WB_0,q_WB_1,q_WB_2,q_WB_3,thrust_n,w_WB_B_ff_0,w_WB_B_ff_1,"
             "w_WB_B_ff_2,source,writer,strength");

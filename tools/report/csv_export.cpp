@@ -102,6 +102,8 @@ void flatten(const msg::StateEstimate& m, Row& r, const Context&) {
   put(r, "w_WB_B", m.w_WB_B());
   put(r, "position_trusted", m.position_trusted());
   put(r, "mocap_age_s", m.mocap_age_s());
+  put(r, "writer", m.writer());
+  put(r, "strength", m.strength());
 }
 
 void flatten(const msg::AttitudeSetpoint& m, Row& r, const Context&) {

@@ -27,9 +27,10 @@ QosSignature signature_of(const dds::ReliabilityQosPolicy& reliability, const dd
 }
 
 const std::vector<std::string>& swiftlet_profile_names() {
-  static const std::vector<std::string> names{"sensor",          "command",          "state",
-                                              "health",          "lockstep",         "sensor_lockstep",
-                                              "command_lockstep", "health_lockstep"};
+  static const std::vector<std::string> names{"sensor",           "estimate",        "command",
+                                              "state",            "health",          "lockstep",
+                                              "sensor_lockstep",  "estimate_lockstep", "command_lockstep",
+                                              "health_lockstep"};
   return names;
 }
 
@@ -90,14 +91,17 @@ std::string infer_profile(const QosSignature& q, bool writer, const std::vector<
     if (same(q, writer ? p.writer : p.reader)) matches.push_back(p.name);
   }
   if (matches.empty()) return describe_custom(q);
-  if (matches.size() == 1) return matches.front();
+  // On a topic whose profile is known, another profile that happens to look the same says less
+  // than the QoS itself (a tool's reader on a command topic is no "estimate" reader).
   if (!expected.empty()) {
     for (const auto& candidate : {expected, expected + "_lockstep"}) {
       for (const auto& m : matches) {
         if (m == candidate) return m;
       }
     }
+    return describe_custom(q);
   }
+  if (matches.size() == 1) return matches.front();
   std::string joined;
   for (const auto& m : matches) joined += (joined.empty() ? "" : "|") + m;
   return joined;

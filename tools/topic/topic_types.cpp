@@ -7,7 +7,7 @@ const std::vector<KnownTopic>& known_topics() {
       {topics::kTruth, "GroundTruth", "sensor"},
       {topics::kImu, "ImuSample", "sensor"},
       {topics::kMocapPose, "MocapPose", "sensor"},
-      {topics::kState, "StateEstimate", "sensor"},
+      {topics::kState, "StateEstimate", "estimate"},
       {topics::kAttitudeSetpoint, "AttitudeSetpoint", "command"},
       {topics::kGuidanceStatus, "GuidanceStatus", "sensor"},
       {topics::kMotorCommand, "MotorCommand", "command"},

@@ -1,36 +1,36 @@
 #pragma once
-// Which setpoint writer the attitude loop follows when several publish (hot standby): the
-// strongest one heard within the ownership lease, the rule of DDS exclusive ownership. In real
-// time DDS already delivers only the owner's samples, so this sees one writer at a time; in
-// lockstep the profiles share ownership and this makes the choice in sim time, at the same
-// tick in every run. Standard library only.
+// Which writer a reader follows when several publish one topic (hot standby: guidance setpoints,
+// state estimates): the strongest one heard within the ownership lease, the rule of DDS
+// exclusive ownership. In real time DDS already delivers only the owner's samples, so this sees
+// one writer at a time; in lockstep the profiles share ownership and this makes the choice in
+// sim time, at the same tick in every run. Standard library only.
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 
-namespace swiftlet::attitude {
+namespace swiftlet {
 
-template <class Setpoint>
-class SetpointArbiter {
+template <class Sample>
+class OwnershipArbiter {
  public:
   struct Heard {
-    Setpoint setpoint;
+    Sample sample;
     std::uint32_t strength = 0;
     std::int64_t t_ns = 0;  // ns, when it was received
   };
 
   /// lease_ns: a writer not heard for longer than this no longer owns the topic.
-  explicit SetpointArbiter(std::int64_t lease_ns) : lease_ns_(lease_ns) {}
+  explicit OwnershipArbiter(std::int64_t lease_ns) : lease_ns_(lease_ns) {}
 
-  void offer(const std::string& writer, std::uint32_t strength, std::int64_t t_ns, const Setpoint& s) {
+  void offer(const std::string& writer, std::uint32_t strength, std::int64_t t_ns, const Sample& s) {
     writers_[writer] = Heard{s, strength, t_ns};
   }
 
   /// The owner at t_ns: the strongest writer heard within the lease (ties go to the lower name,
   /// so the choice never depends on arrival order); when none is, the one heard last, so that
-  /// the setpoint timeout runs from the newest setpoint. Empty before any setpoint.
+  /// a staleness timeout runs from the newest sample. Empty before any sample.
   std::optional<std::string> owner(std::int64_t t_ns) const {
     std::optional<std::string> best, newest;
     for (const auto& [name, h] : writers_) {
@@ -48,4 +48,4 @@ class SetpointArbiter {
   std::map<std::string, Heard> writers_;
 };
 
-}  // namespace swiftlet::attitude
+}  // namespace swiftlet

@@ -1,0 +1,26 @@
+# Hot-standby estimator: two estimators fuse the same IMU and mocap streams; guidance and the
+# attitude loop follow the stronger live one (20 against 10). The primary is killed (SIGKILL)
+# mid-leg; the standby's estimate, already converged, is followed within the ownership lease
+# and the flight goes on.
+description: primary estimator killed mid-leg, standby estimator takes over
+flightplan: flightplans/failover.yaml
+controller: bangbang
+timeout_s: 30
+settle_s: 1.0
+arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
+components:
+  plant: {}
+  mocap: {params: params/mocap.yaml}
+  estimator: {params: params/estimator.yaml, set: {ownership_strength: 20}}
+  standby:
+    executable: estimator
+    params: params/estimator.yaml
+    set: {ownership_strength: 10}
+  guidance: {params: params/guidance_indoor.yaml}
+  attitude: {}
+faults:
+  - {at_s: 2.5, kill: estimator}
+expect:
+  outcome: completed
+  legs[1].min_distance_m: {max: 0.3}
+  legs[2].min_distance_m: {max: 0.3}
