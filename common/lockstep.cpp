@@ -342,11 +342,7 @@ std::vector<std::string> LockstepMaster::admit_joiners() {
   // A joiner is ready when its clock reader and every reader of its inputs have matched the
   // live writers; its own first samples reach late-matching readers through the lockstep
   // profiles' durability.
-  std::map<std::string, std::uint64_t> writers;  // topic -> live writer processes
-  for (const auto& [name, c] : live_) {
-    for (const auto& [topic, n] : c) ++writers[topic];
-  }
-  for (const auto& [topic, n] : own_counts(node_)) ++writers[topic];
+  const auto writers = live_writers(own_counts(node_));
   auto ready = [&](const std::string& name, std::string& why) {
     const auto h = hellos_.find(name);
     if (h == hellos_.end()) {
@@ -361,7 +357,7 @@ std::vector<std::string> LockstepMaster::admit_joiners() {
       const auto w = writers.find(topic);
       if (w == writers.end()) continue;
       // A reader matches its own participant's writer too.
-      const std::uint64_t need = w->second + (h->second.writes.count(topic) ? 1 : 0);
+      const std::uint64_t need = w->second.size() + (h->second.writes.count(topic) ? 1 : 0);
       if (n < need) {
         why = "reading '" + topic + "' (" + std::to_string(n) + " of " + std::to_string(need) + " writers matched)";
         return false;
@@ -389,6 +385,15 @@ std::vector<std::string> LockstepMaster::admit_joiners() {
   return {};
 }
 
+LockstepMaster::Writers LockstepMaster::live_writers(const std::map<std::string, std::uint64_t>& own) const {
+  Writers writers;
+  for (const auto& [name, c] : live_) {
+    for (const auto& [topic, n] : c) writers[topic].emplace_back(name, n);
+  }
+  for (const auto& [topic, n] : own) writers[topic].emplace_back(node_.name(), n);
+  return writers;
+}
+
 std::map<std::string, std::uint64_t> LockstepMaster::follower_totals() const {
   std::map<std::string, std::uint64_t> totals = departed_;
   for (const auto& [name, c] : live_) {
@@ -401,12 +406,8 @@ void LockstepMaster::fill_join(msg::Clock& clock, const std::vector<std::string>
                                const std::map<std::string, std::uint64_t>& own_before) const {
   std::map<std::string, std::uint64_t> offsets = follower_totals();
   for (const auto& [topic, n] : own_before) offsets[topic] += n;
-  std::map<std::string, std::vector<std::pair<std::string, std::uint64_t>>> writers;  // topic -> (writer, count)
-  for (const auto& [name, c] : live_) {
-    if (std::find(joiners.begin(), joiners.end(), name) != joiners.end()) continue;
-    for (const auto& [topic, n] : c) writers[topic].emplace_back(name, n);
-  }
-  for (const auto& [topic, n] : own_before) writers[topic].emplace_back(node_.name(), n);
+  // Joiners have published nothing yet, so they are no writers here.
+  const auto writers = live_writers(own_before);
   std::map<std::string, std::uint64_t> first_seq;
   for (const auto& [topic, w] : writers) {
     if (w.size() == 1) first_seq[topic] = w.front().second;
@@ -433,7 +434,6 @@ void LockstepMaster::spin() {
   // The tick is the fastest loop's period (the plant's rate), so every loop runs on time.
   const std::int64_t period_ns = loops_.min_period_ns();
   std::vector<std::string> admitted = wait_for_followers();
-  bool first = true;
   for (std::uint64_t k = 1; !stop_.load(); ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * period_ns;
     now_ns_.store(t);
@@ -448,11 +448,10 @@ void LockstepMaster::spin() {
     clock.stamp_ns(static_cast<std::uint64_t>(t));
     fill(clock.counts(), counts, 32);
     for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
-    if (!first && !admitted.empty()) fill_join(clock, admitted, own_before);
+    if (k > 1 && !admitted.empty()) fill_join(clock, admitted, own_before);  // tick 1 admits the start-up set
     if (!clock_pub_->publish(clock)) {  // seq = k - 1
       throw LockstepError("lockstep: could not publish the tick " + std::to_string(k) + " (writer history full?)");
     }
-    first = false;
     for (const auto& name : admitted) hellos_.erase(name);
 
     std::set<std::string> acked;

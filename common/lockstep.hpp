@@ -141,6 +141,10 @@ class LockstepMaster final : public LockstepExecutor {
   std::vector<std::string> admit_joiners();
   void keep_hello(const msg::StepDone& d);
   void drain_hellos();
+  /// Per topic, the live writers (followers with their counts at their last ack, and the master
+  /// with `own`).
+  using Writers = std::map<std::string, std::vector<std::pair<std::string, std::uint64_t>>>;
+  Writers live_writers(const std::map<std::string, std::uint64_t>& own) const;
   /// Per topic, samples published so far by followers, present and departed.
   std::map<std::string, std::uint64_t> follower_totals() const;
   /// What a participant joining before this tick's own samples needs (Clock join fields).

@@ -162,13 +162,35 @@ int run_list(const TopicOptions& o) {
   return 0;
 }
 
-int run_hz(const TopicOptions& o) {
+// What hz, delay and echo share: the topic (checked), Ctrl-C, a monitoring participant and the
+// sample type; watch(topic, participant, stop, tag) does the rest.
+template <class Watch>
+int watch_topic(const TopicOptions& o, Watch&& watch) {
   const KnownTopic& t = require_topic(o.topic);
-  const int domain = resolve_domain(o);
   StopFlag stop;
   ShutdownSignals signals([&](int) { stop.set(); });
-  MonitorParticipant participant(domain, resolve_qos(o));
-  return with_topic_type(t, [&](auto tag) {
+  MonitorParticipant participant(resolve_domain(o), resolve_qos(o));
+  return with_topic_type(t, [&](auto tag) { return watch(t, participant, stop, tag); });
+}
+
+// hz and delay: the listener adds to windowed stats under `mutex`; once a second format(report,
+// matched writers) prints them.
+template <class Stats, class Reader, class Format>
+int report_stats(const TopicOptions& o, StopFlag& stop, std::mutex& mutex, Stats& stats, const Reader& reader,
+                 Format&& format) {
+  return report_loop(stop, o.count, [&] {
+    decltype(stats.report(0)) r;
+    {
+      std::lock_guard lock(mutex);
+      r = stats.report(monotonic_ns());
+    }
+    print_incompatible(o.topic, reader.incompatible());
+    return format(r, reader.matched_writers());
+  });
+}
+
+int run_hz(const TopicOptions& o) {
+  return watch_topic(o, [&](const KnownTopic& t, MonitorParticipant& participant, StopFlag& stop, auto tag) {
     using T = typename decltype(tag)::type;
     std::mutex mutex;
     HzStats stats(o.window_s);
@@ -178,26 +200,14 @@ int run_hz(const TopicOptions& o) {
                               std::lock_guard lock(mutex);
                               stats.add(now, writer_key(info), s.seq());
                             });
-    const int rc = report_loop(stop, o.count, [&] {
-      HzReport r;
-      {
-        std::lock_guard lock(mutex);
-        r = stats.report(monotonic_ns());
-      }
-      print_incompatible(o.topic, reader.incompatible());
-      return format_hz(o.topic, r, o.window_s, reader.matched_writers());
+    return report_stats(o, stop, mutex, stats, reader, [&](const HzReport& r, int matched) {
+      return format_hz(o.topic, r, o.window_s, matched);
     });
-    return rc;
   });
 }
 
 int run_delay(const TopicOptions& o) {
-  const KnownTopic& t = require_topic(o.topic);
-  const int domain = resolve_domain(o);
-  StopFlag stop;
-  ShutdownSignals signals([&](int) { stop.set(); });
-  MonitorParticipant participant(domain, resolve_qos(o));
-  return with_topic_type(t, [&](auto tag) {
+  return watch_topic(o, [&](const KnownTopic& t, MonitorParticipant& participant, StopFlag& stop, auto tag) {
     using T = typename decltype(tag)::type;
     constexpr bool has_origin = requires(const T& s) { s.origin_ns(); };
     std::mutex mutex;
@@ -215,25 +225,14 @@ int run_delay(const TopicOptions& o) {
                               std::lock_guard lock(mutex);
                               stats.add(t_mono, stamp_delay, origin);
                             });
-    return report_loop(stop, o.count, [&] {
-      DelayReport r;
-      {
-        std::lock_guard lock(mutex);
-        r = stats.report(monotonic_ns());
-      }
-      print_incompatible(o.topic, reader.incompatible());
-      return format_delay(o.topic, r, o.window_s, reader.matched_writers());
+    return report_stats(o, stop, mutex, stats, reader, [&](const DelayReport& r, int matched) {
+      return format_delay(o.topic, r, o.window_s, matched);
     });
   });
 }
 
 int run_echo(const TopicOptions& o) {
-  const KnownTopic& t = require_topic(o.topic);
-  const int domain = resolve_domain(o);
-  StopFlag stop;
-  ShutdownSignals signals([&](int) { stop.set(); });
-  MonitorParticipant participant(domain, resolve_qos(o));
-  return with_topic_type(t, [&](auto tag) {
+  return watch_topic(o, [&](const KnownTopic& t, MonitorParticipant& participant, StopFlag& stop, auto tag) {
     using T = typename decltype(tag)::type;
     // The listener only formats and queues; printing (a terminal or pipe that may block) happens
     // here, so a slow consumer loses samples in this tool, never in the publisher.

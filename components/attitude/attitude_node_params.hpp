@@ -13,7 +13,7 @@ struct AttitudeNodeParams {
   std::string attitude_source = "estimator";           // where q_WB comes from: "estimator" or "truth" (sim/truth)
   double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
   double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
-  double ownership_lease_s = 0.02;                     // s, a setpoint writer silent this long loses ownership
+  double ownership_lease_s = 0.02;                     // s, a setpoint or estimate writer silent this long loses ownership
   std::string vehicle_file = "vehicles/bebop.yaml";    // for the hover thrust and thrust limit
   FailsafeParams failsafe;
   IndiParams indi;
@@ -29,7 +29,8 @@ struct AttitudeNodeParams {
              "s, a setpoint older than this is stale: fly level at hover thrust");
     v.number("input_timeout_s", input_timeout_s, 0.005, 5.0, "s, IMU or attitude older than this: hold the last command");
     v.number("ownership_lease_s", ownership_lease_s, 0.001, 5.0,
-             "s, a guidance writer not heard for this long loses the setpoint to the next strongest (hot standby)");
+             "s, a guidance (setpoints) or estimator (estimates) not heard for this long loses its topic to the "
+             "next strongest writer (hot standby)");
     v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass and thrust limit for the failsafe)");
     v.group("failsafe", failsafe);
     v.group("indi", indi);

@@ -126,7 +126,8 @@ class GuidanceNode {
     }
     take_peer_status();
     if (pending_ && !mission_ && peer_sub_ && !peer_ && first_estimate_ns_ < 0) first_estimate_ns_ = now_ns;
-    const bool listened = !peer_sub_ || peer_ || (first_estimate_ns_ >= 0 && ns_to_s(now_ns - first_estimate_ns_) >= p_.peer_wait_s);
+    const bool listened =
+        !peer_sub_ || peer_ || (first_estimate_ns_ >= 0 && ns_to_s(now_ns - first_estimate_ns_) >= p_.peer_wait_s);
     if (pending_ && (mission_ || listened)) {
       mission_.emplace(std::move(*pending_), p_.mission, p_WB);
       pending_.reset();
@@ -141,6 +142,9 @@ class GuidanceNode {
           ctx_.node.drops().add(topics::kGuidanceStatus, "peer-progress-out-of-plan");
         }
       }
+      // Listening to peers is start-up work; the 512 Hz loop need not drain their status after.
+      peer_sub_.reset();
+      peer_.reset();
     }
     if (!mission_) {
       ctx_.health.set(msg::HEALTH_STARTING, "waiting for mission/flightplan");

@@ -6,9 +6,11 @@
 #include "common/component.hpp"
 #include "components/recorder/recording.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
+#include <tuple>
 
 namespace swiftlet::recorder {
 namespace {
@@ -73,6 +75,12 @@ class RecorderNode {
       std::lock_guard lock(mutex_);
       out.swap(buffer_);
     }
+    // Samples of one topic from two writers (a hot standby) are released in either order within
+    // a lockstep tick; in this order identical runs write identical recordings. One writer's
+    // samples keep theirs (seq rises).
+    std::stable_sort(out.begin(), out.end(), [](const RawSample& a, const RawSample& b) {
+      return std::tie(a.recv_ns, a.topic, a.seq, a.data) < std::tie(b.recv_ns, b.topic, b.seq, b.data);
+    });
     recording_.append(out);
     written_ += out.size();
   }

@@ -4,7 +4,6 @@
 
 #include "common/cdr.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -258,15 +257,6 @@ void export_topic(const recorder::Recording& rec, const std::string& topic, bool
     flatten(m, r, c);
     main.rows.push_back(std::move(r.values));
   });
-  // Two writers on one topic (a hot standby) reach the recorder in either order within a tick;
-  // in lockstep the rows are put in an order of their own, so identical runs export identical
-  // files. Child tables follow their parent's order, so topics with children keep theirs.
-  if (lockstep && header_children.empty()) {
-    std::stable_sort(main.rows.begin(), main.rows.end(), [](const auto& a, const auto& b) {
-      const auto ta = std::stoull(a.front()), tb = std::stoull(b.front());  // recv_ns
-      return ta != tb ? ta < tb : a < b;
-    });
-  }
   out.push_back(std::move(main));
   for (const auto& [field, rows] : header_children) {
     CsvTable t{stem + "_" + field + ".csv", rows.front().names, {}};

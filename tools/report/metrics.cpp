@@ -42,47 +42,52 @@ struct LegKey {
 
 using StatusList = std::vector<Stamped<msg::GuidanceStatus>>;
 
+// When the setpoint writer the attitude loop follows (MotorCommand.setpoint_writer) changes,
+// the first included: (stamp of the first command that follows it, writer).
+using OwnerChanges = std::vector<std::pair<std::int64_t, std::string>>;
+OwnerChanges owner_changes(const RunData& run) {
+  OwnerChanges out;
+  for (const auto& c : run.motors) {
+    const std::string writer = c.msg.setpoint_writer().to_string();
+    if (!writer.empty() && (out.empty() || out.back().second != writer)) out.emplace_back(c.stamp_ns, writer);
+  }
+  return out;
+}
+
 // With a hot standby two guidance processes report progress; what was flown is the status of
-// the one the attitude loop followed (MotorCommand.setpoint_writer) at the time.
-StatusList owned_status(const RunData& run) {
+// the one the attitude loop followed at the time.
+StatusList owned_status(const RunData& run, const OwnerChanges& owners) {
   StatusList out;
-  auto m = run.motors.begin();
+  auto next = owners.begin();
   std::string owner;
   for (const auto& s : run.status) {
-    for (; m != run.motors.end() && m->stamp_ns <= s.stamp_ns; ++m) {
-      if (m->msg.setpoint_writer().size() > 0) owner = m->msg.setpoint_writer().to_string();
-    }
+    for (; next != owners.end() && next->first <= s.stamp_ns; ++next) owner = next->second;
     if (owner.empty() || s.msg.writer().size() == 0 || s.msg.writer().to_string() == owner) out.push_back(s);
   }
   return out;
 }
 
-// Every change of the setpoint writer the attitude loop follows. gap_ms: from the old owner's
-// last setpoint to the first command that follows the new one (the longest time without a
-// setpoint from any owner); altitude_loss_m: the most the vehicle sank below its height at
-// that last setpoint, within handover_window_s of the change.
-json handover_metrics(const RunData& run) {
+// Every change of owner after the first. gap_ms: from the old owner's last setpoint to the first
+// command that follows the new one (the longest time without a setpoint from any owner);
+// altitude_loss_m: the most the vehicle sank below its height at that last setpoint, within
+// handover_window_s of the change.
+json handover_metrics(const RunData& run, const OwnerChanges& owners) {
   constexpr double handover_window_s = 1.0;
   json out = json::array();
-  std::string owner;
-  for (const auto& c : run.motors) {
-    const std::string writer = c.msg.setpoint_writer().to_string();
-    if (writer.empty() || writer == owner) continue;
-    if (owner.empty()) {
-      owner = writer;
-      continue;
-    }
+  for (std::size_t i = 1; i < owners.size(); ++i) {
+    const auto& [at_ns, writer] = owners[i];
+    const std::string& from = owners[i - 1].second;
     std::int64_t last_ns = -1;
     for (const auto& s : run.setpoints) {
-      if (s.msg.writer().to_string() == owner && s.stamp_ns <= c.stamp_ns) last_ns = std::max(last_ns, s.stamp_ns);
+      if (s.msg.writer().to_string() == from && s.stamp_ns <= at_ns) last_ns = std::max(last_ns, s.stamp_ns);
     }
     json h;
-    h["from"] = owner;
+    h["from"] = from;
     h["to"] = writer;
-    h["at_s"] = double(c.stamp_ns - run.t0_ns) * 1e-9;
-    h["gap_ms"] = last_ns >= 0 ? json(double(c.stamp_ns - last_ns) * 1e-6) : json(nullptr);
+    h["at_s"] = double(at_ns - run.t0_ns) * 1e-9;
+    h["gap_ms"] = last_ns >= 0 ? json(double(at_ns - last_ns) * 1e-6) : json(nullptr);
     double z0 = std::nan(""), z_max = -std::numeric_limits<double>::infinity();
-    const std::int64_t window_end = c.stamp_ns + static_cast<std::int64_t>(handover_window_s * 1e9);
+    const std::int64_t window_end = at_ns + static_cast<std::int64_t>(handover_window_s * 1e9);
     for (const auto& t : run.truth) {
       if (t.stamp_ns < last_ns) continue;
       if (t.stamp_ns > window_end) break;
@@ -91,7 +96,6 @@ json handover_metrics(const RunData& run) {
     }
     h["altitude_loss_m"] = std::isnan(z0) ? json(nullptr) : json(std::max(0.0, z_max - z0));
     out.push_back(h);
-    owner = writer;
   }
   return out;
 }
@@ -158,10 +162,11 @@ json compute_metrics(const RunData& run) {
   m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
   m["legs"] = json::array();
   m["laps"] = json::array();
+  const auto owners = owner_changes(run);
 
   if (!run.flightplans.empty() && !run.truth.empty()) {
     const msg::Flightplan& plan = run.flightplans.front();
-    const StatusList status = owned_status(run);
+    const StatusList status = owned_status(run, owners);
     const auto starts = leg_starts(status, plan.plan_id());
     const auto done = done_time(status, plan.plan_id());
     const std::int64_t end_ns = run.truth.back().stamp_ns;
@@ -250,7 +255,7 @@ json compute_metrics(const RunData& run) {
     }
   }
 
-  m["handovers"] = handover_metrics(run);
+  m["handovers"] = handover_metrics(run, owners);
   m["topics"] = topic_metrics(run);
   std::vector<double> e2e;
   if (!run.lockstep()) {
