@@ -72,7 +72,9 @@ set_tests_properties(scenario.determinism PROPERTIES LABELS scenario TIMEOUT 300
 add_test(NAME scenario.realtime_smoke
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet --controller pid
     --domain 123 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
-set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120)
+# Real-time flights run alone: beside two lockstep launches (scenario.determinism) on the 2-core
+# CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
+set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Ctrl-C and a crashing component leave no process behind (domains 124-125).
 swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
@@ -116,7 +118,7 @@ set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TI
 add_test(NAME scenario.ctl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
     ${CMAKE_BINARY_DIR}/test-runs/ctl 140)
-set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120)
+set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Hot-standby estimator in lockstep (domain 141): the primary estimator is killed mid-leg and the
 # standby's estimate is followed; the flight completes.
@@ -124,3 +126,4 @@ add_test(NAME scenario.estimator-failover
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/estimator-failover.yaml --quiet --domain 141
     --out ${CMAKE_BINARY_DIR}/test-runs/estimator-failover)
 set_tests_properties(scenario.estimator-failover PROPERTIES LABELS scenario TIMEOUT 300)
+set_tests_properties(scenario.failsafe-setpoints PROPERTIES RUN_SERIAL TRUE)  # real time, see realtime_smoke
