@@ -161,6 +161,23 @@ else:
 if hops["default"] and cy_oneway:
     aims.append(("DDS hop p50 no slower than Cyclone one-way", f"{fmt(hops['default']['ratio_p50_over_cyclone_oneway'], 2)}x",
                  hops["default"]["ratio_p50_over_cyclone_oneway"] <= 1.0))
+hf, cyf = load("hop_default_fifo.json"), ddsperf(os.path.join(work, "ddsperf_ping_fifo.txt"))
+if hf:
+    hops["default_fifo"], hops["cyclone_ddsperf_fifo"] = hf, cyf
+    cyf_oneway = cyf["rtt_p50_us"] / 2 if cyf else None
+    rf = hf["p50_us"] / cyf_oneway if cyf_oneway else None
+    hf["ratio_p50_over_cyclone_oneway"] = rf
+    P("")
+    P("Both sides again under SCHED_FIFO (`chrt -f`), swiftlet's hop and its anchor alike:")
+    P("")
+    P("| path | samples | lost | p50 | p99 | max | anchor | ratio p50 / anchor |")
+    P("|---|---|---|---|---|---|---|---|")
+    P(f"| swiftlet, default transports, SCHED_FIFO | {hf['samples']} | {hf['lost']} | {fmt(hf['p50_us'])} | "
+      f"{fmt(hf['p99_us'])} | {fmt(hf['max_us'])} | Cyclone one-way p50 {fmt(cyf_oneway)} | {fmt(rf, 2)}x |")
+    if cyf:
+        P(f"| Cyclone DDS ddsperf ping/pong, SCHED_FIFO, round trip / 2 | {cyf['roundtrips']} | | "
+          f"{fmt(cyf['rtt_p50_us'] / 2)} | {fmt(cyf['rtt_p99_us'] / 2)} | {fmt(cyf['rtt_max_us'] / 2)} | (anchor) | 1.00x |")
+        aims.append(("DDS hop p50 no slower than Cyclone one-way, both SCHED_FIFO", f"{fmt(rf, 2)}x", rf <= 1.0))
 
 
 # 3/4. Launches ---------------------------------------------------------------------------------
@@ -185,8 +202,9 @@ def run_info(prefix):
     return m, rc, load(f"{prefix}_procs.json", []), load(f"{prefix}_probe.json", {})
 
 
-MODES = (("rt", "periodic"), ("rt_event", "event"))
-runs = {mode: run_info(prefix) for prefix, mode in MODES}
+MODES = (("rt", "periodic"), ("rt_event", "event"), ("rt_fifo", "periodic, SCHED_FIFO"),
+         ("rt_event_fifo", "event, SCHED_FIFO"))
+runs = {mode: run_info(prefix) for prefix, mode in MODES if os.path.exists(os.path.join(work, f"{prefix}.rc"))}
 
 
 def loop_rows(probe):
@@ -207,10 +225,14 @@ outcomes = ", ".join(f"{mode}: outcome {r[0].get('outcome', 'n/a')}, launcher ex
 P("")
 P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
-P("The same scenario twice in this run: **periodic** (each process polls its newest inputs at its own rate) and "
-  "**event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
-  "estimator runs on each IMU or mocap sample, guidance and attitude on each estimate). "
-  "Mocap and plant are periodic in both.")
+P("The same scenario up to four times in this run: **periodic** (each process polls its newest inputs at its own "
+  "rate), **event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
+  "estimator runs on each IMU or mocap sample and publishes for both, guidance on each estimate, attitude on each "
+  "estimate and each setpoint, each run inline on the DDS listener thread that delivered the sample) and both again "
+  "with `--rt-priority 50` (**SCHED_FIFO**: every component but the recorder; only where the machine allows it). Mocap and plant are periodic in all. The aim "
+  "figure is the software latency, from the write of a mocap sample by the mocap process to the write of the first "
+  "motor command that used it, both taken from the DDS source times in the recording; the rows above it add the "
+  "simulated Optitrack link (latency 10 ms + up to 2 ms jitter) and the 120 Hz sample age.")
 P("")
 P("| figure | mode | p50 | p99 | max | samples | anchor (event-driven aim) | ratio p50 / aim, p99 / aim |")
 P("|---|---|---|---|---|---|---|---|")
@@ -226,11 +248,18 @@ for mode, (m, rc, procs, probe) in runs.items():
           f"{fmt(e2e.get('max'))} | {pe.get('age_us', {}).get('count', '')} | p50 150, p99 500 | "
           f"{fmt(e2e.get('p50', float('nan')) / 150, 2)}x, {fmt(e2e.get('p99', float('nan')) / 500, 2)}x |")
     for key, label in (("first_use_us", "same, first motor command per mocap sample (recording)"),
-                       ("software_us", "software only: recorder got mocap sample -> recorder got that first motor command")):
+                       ("software_us", "software only: recorder got mocap sample -> recorder got that first motor command"),
+                       ("written_us", "**software: mocap/pose written -> first motor command using it written** (aim figure)")):
         v = pe.get(key, {})
         if v.get("count"):
             P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | "
               f"p50 150, p99 500 | {fmt(v['p50'] / 150, 2)}x, {fmt(v['p99'] / 500, 2)}x |")
+    for key, label in (("mocap_to_estimate", "stage: mocap/pose written -> first estimate from it written"),
+                       ("estimate_to_setpoint", "stage: that estimate -> first setpoint from it written"),
+                       ("setpoint_to_command", "stage: that setpoint -> first motor command from it written")):
+        v = pe.get("stages_us", {}).get(key, {})
+        if v.get("count"):
+            P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | | |")
     w = worst_periodic_error(probe)
     P(f"| worst p99 period error of the periodic loops at >= 500 Hz (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
       f"{fmt(w / 200 if w is not None else None, 2)}x |")
@@ -241,21 +270,24 @@ for mode, (m, rc, procs, probe) in runs.items():
             lu = tm["latency_us"]
             P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {mode} | {fmt(lu.get('p50'))} | "
               f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
-ev = runs["event"][0].get("e2e_latency_us", {})
-sw = runs["event"][3].get("e2e", {}).get("software_us", {})
-if ev:
-    aims.append(("e2e p50 <= 150 us (event-driven)", f"{fmt(ev.get('p50'))} us (software only {fmt(sw.get('p50'))})",
-                 ev.get("p50", 1e9) <= 150))
-    aims.append(("e2e p99 <= 500 us (event-driven)", f"{fmt(ev.get('p99'))} us (software only {fmt(sw.get('p99'))})",
-                 ev.get("p99", 1e9) <= 500))
+for mode in ("event", "event, SCHED_FIFO"):
+    if mode not in runs:
+        continue
+    full = runs[mode][0].get("e2e_latency_us", {})
+    sw = runs[mode][3].get("e2e", {}).get("written_us", {})
+    if sw.get("count"):
+        tail = f" (with the simulated link and sample age: {fmt(full.get('p50'))} / {fmt(full.get('p99'))})"
+        aims.append((f"e2e p50 <= 150 us ({mode})", f"{fmt(sw['p50'])} us{tail}", sw["p50"] <= 150))
+        aims.append((f"e2e p99 <= 500 us ({mode})", f"{fmt(sw['p99'])} us", sw["p99"] <= 500))
 P("")
 P("Loops, from each process's last `Health` in the recording (target `event`: a triggered loop, which runs on "
   "input arrival and at its configured rate without input; it has no nominal period, so no period error):")
 P("")
 P("| mode | process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) | Health reports recorded, last at t s |")
 P("|---|---|---|---|---|---|---|---|---|")
-loop_ok = True
+loop_ok = {}
 for mode, (m, rc, procs, probe) in runs.items():
+    loop_ok[mode] = True
     t0_ns = (probe.get("truth") or {}).get("first_stamp_ns", 0)
     for name, lp, h in loop_rows(probe):
         tgt, ach, err = lp["target_hz"], lp["achieved_hz"], lp["period_error_p99_us"]
@@ -266,8 +298,10 @@ for mode, (m, rc, procs, probe) in runs.items():
         else:
             P(f"| {mode} | {name} | {lp['name']} | event | {fmt(ach)} | | n/a | | {last} |")
         if tgt >= 500 and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
-            loop_ok = False
-aims.append(("512 Hz loops with p99 period error < 200 us", "see loops table", loop_ok))
+            loop_ok[mode] = False
+for mode, ok in loop_ok.items():
+    w = worst_periodic_error(runs[mode][3])
+    aims.append((f"512 Hz loops with p99 period error < 200 us ({mode})", f"worst {fmt(w)} us (loops table)", ok))
 for mode, (m, rc, procs, probe) in runs.items():
     P("")
     P(f"Processes, {mode} (sampled from /proc every 0.25 s while the run lasted):")

@@ -8,7 +8,10 @@
 //           "first_use_us" (the first motor command carrying each origin: recv - origin_ns) and
 //           "software_us" (that first motor command's recv minus the recorder's recv of the mocap
 //           sample itself: the pipeline estimator -> guidance -> attitude without the simulated
-//           mocap link latency). Real-time runs only (recv_ns is the system clock there).
+//           mocap link latency) and "written_us" (the same span between the two writes: the
+//           motor command's DDS source time minus the mocap sample's, so neither of the
+//           recorder's own hops is in it; the aim figure). Real-time runs only (recv_ns is the
+//           system clock there).
 //
 //   recording_probe DIR/recording.sqlite
 
@@ -89,11 +92,13 @@ int main(int argc, char** argv) {
       truth = {{"count", n}, {"first_stamp_ns", fs}, {"last_stamp_ns", ls}, {"first_recv_ns", fr}, {"last_recv_ns", lr}};
     }
     out["truth"] = truth;
-    std::unordered_map<std::uint64_t, std::int64_t> mocap_recv;  // mocap stamp -> recorder arrival
+    std::unordered_map<std::uint64_t, std::int64_t> mocap_recv;    // mocap stamp -> recorder arrival
+    std::unordered_map<std::uint64_t, std::int64_t> mocap_source;  // mocap stamp -> its write()
     rec.for_each(topics::kMocapPose, [&](const recorder::RawSample& s) {
       mocap_recv.emplace(std::uint64_t(s.stamp_ns), s.recv_ns);
+      if (s.source_ns > 0) mocap_source.emplace(std::uint64_t(s.stamp_ns), s.source_ns);
     });
-    std::vector<double> age, first_use, software;
+    std::vector<double> age, first_use, software, written;
     std::unordered_map<std::uint64_t, bool> seen;
     rec.for_each(topics::kMotorCommand, [&](const recorder::RawSample& s) {
       msg::MotorCommand m;
@@ -104,10 +109,39 @@ int main(int argc, char** argv) {
         first_use.push_back(a);
         const auto it = mocap_recv.find(m.origin_ns());
         if (it != mocap_recv.end()) software.push_back(double(s.recv_ns - it->second) * 1e-3);
+        const auto src = mocap_source.find(m.origin_ns());
+        if (src != mocap_source.end() && s.source_ns > 0) written.push_back(double(s.source_ns - src->second) * 1e-3);
       }
     });
     out["e2e"] = {{"age_us", percentiles(age)}, {"first_use_us", percentiles(first_use)},
-                  {"software_us", percentiles(software)}};
+                  {"software_us", percentiles(software)}, {"written_us", percentiles(written)}};
+    // Where the written span goes: the first estimate and the first setpoint that carry each
+    // mocap sample's origin, between the writes.
+    auto first_written = [&](const std::string& topic, auto msg_tag) {
+      std::unordered_map<std::uint64_t, std::int64_t> first;  // origin -> first write
+      rec.for_each(topic, [&](const recorder::RawSample& s) {
+        decltype(msg_tag) m;
+        if (s.source_ns > 0 && deserialize(s.data, m) && m.origin_ns() > 0) first.emplace(m.origin_ns(), s.source_ns);
+      });
+      return first;
+    };
+    const auto est_first = first_written(topics::kState, msg::StateEstimate{});
+    const auto sp_first = first_written(topics::kAttitudeSetpoint, msg::AttitudeSetpoint{});
+    const auto cmd_first = first_written(topics::kMotorCommand, msg::MotorCommand{});
+    std::vector<double> to_estimate, to_setpoint, to_command;
+    for (const auto& [origin, mocap_ns] : mocap_source) {
+      const auto e = est_first.find(origin);
+      if (e == est_first.end()) continue;
+      to_estimate.push_back(double(e->second - mocap_ns) * 1e-3);
+      const auto sp = sp_first.find(origin);
+      if (sp == sp_first.end()) continue;
+      to_setpoint.push_back(double(sp->second - e->second) * 1e-3);
+      const auto c = cmd_first.find(origin);
+      if (c != cmd_first.end()) to_command.push_back(double(c->second - sp->second) * 1e-3);
+    }
+    out["e2e"]["stages_us"] = {{"mocap_to_estimate", percentiles(to_estimate)},
+                               {"estimate_to_setpoint", percentiles(to_setpoint)},
+                               {"setpoint_to_command", percentiles(to_command)}};
     out["meta"] = rec.meta();
     std::cout << out.dump(2) << "\n";
     return 0;

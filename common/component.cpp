@@ -1,6 +1,23 @@
 #include "common/component.hpp"
 
+#include <sched.h>
+
+#include <cerrno>
+#include <cstring>
+
 namespace swiftlet {
+
+std::string apply_rt_priority(int priority) {
+  if (priority <= 0) return {};
+  sched_param sp{};
+  sp.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+    const int err = errno;
+    return std::string("sched_setscheduler(SCHED_FIFO) failed: ") + std::strerror(err) +
+           (err == EPERM ? " (needs root or CAP_SYS_NICE, or an rtprio limit: ulimit -r)" : "");
+  }
+  return {};
+}
 
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--name", o.name, "instance name (participant, log file, <name>/health topic)");
@@ -20,6 +37,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--lockstep-timeout", o.lockstep_timeout_s, "lockstep: wall time to wait for a sample, s")
       ->check(CLI::Range(0.01, 3600.0));
+  app.add_option("--rt-priority", o.rt_priority,
+                 "run every thread under SCHED_FIFO at this priority, 1-99 (0: the default scheduler)")
+      ->check(CLI::Range(0, 99));
 }
 
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node) {

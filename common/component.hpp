@@ -46,7 +46,13 @@ struct CommonOptions {
   int lockstep_master = -1;            // --lockstep-master N: be the clock master for N followers
   double lockstep_end_s = 0.0;         // master: stop after this sim time, s (0: never)
   double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
+  int rt_priority = 0;                 // --rt-priority: SCHED_FIFO priority of every thread (0: off)
 };
+
+/// Puts the calling thread, and so every thread it starts afterwards, under SCHED_FIFO at
+/// priority (1..99); 0 leaves the default policy. Returns "" or why it failed (the process then
+/// runs on under the default policy).
+std::string apply_rt_priority(int priority);
 
 /// The executor the options ask for: real time, lockstep follower or lockstep master.
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node);
@@ -86,6 +92,12 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   } catch (const std::exception& e) {
     std::cerr << default_name << ": " << e.what() << "\n";
     return params::kParamErrorExitCode;
+  }
+  // Before any other thread exists, so that DDS and the executor inherit it.
+  if (const std::string err = apply_rt_priority(opts.rt_priority); !err.empty()) {
+    log->warn("--rt-priority {}: {}; running under the default scheduler", opts.rt_priority, err);
+  } else if (opts.rt_priority > 0) {
+    log->info("SCHED_FIFO priority {}", opts.rt_priority);
   }
 
   // Signals are blocked before DDS starts its threads; the executor they stop comes later.

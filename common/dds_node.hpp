@@ -257,6 +257,13 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   }
 
   void on_sample(std::function<void(const T&)> callback) {
+    on_sample_sourced(callback ? SourcedCallback([f = std::move(callback)](const T& s, std::int64_t) { f(s); })
+                               : SourcedCallback());
+  }
+
+  /// Like on_sample(), with the writer's system clock (CLOCK_REALTIME ns) at write(): the DDS
+  /// source timestamp, so a reader can tell transport latency from the time it took to see it.
+  void on_sample_sourced(std::function<void(const T&, std::int64_t source_ns)> callback) {
     std::lock_guard lock(mutex_);
     callback_ = std::move(callback);
   }
@@ -271,7 +278,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   int matched_writers() const override { return matched_.load(); }
 
   void release(std::optional<std::uint64_t> count) override {
-    std::deque<T> ready;
+    std::deque<Sourced> ready;
     {
       std::lock_guard lock(mutex_);
       while (!pending_.empty() && (!count || released_ < *count)) {
@@ -280,16 +287,16 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
         ++released_;
       }
     }
-    for (const auto& s : ready) make_visible(s);
+    for (const auto& s : ready) make_visible(s.sample, s.source_ns);
   }
 
   std::uint64_t join(std::optional<std::uint64_t> first_seq) override {
     std::lock_guard lock(mutex_);
     const std::uint64_t keep = first_seq ? std::min(joiner_history_, *first_seq) : 0;
     drop_below_ = first_seq ? *first_seq - keep : 0;
-    std::deque<T> news;
+    std::deque<Sourced> news;
     for (auto& s : pending_) {
-      if (s.seq() >= drop_below_) news.push_back(std::move(s));
+      if (s.sample.seq() >= drop_below_) news.push_back(std::move(s));
     }
     pending_.swap(news);
     released_ = 0;
@@ -302,13 +309,14 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      const std::int64_t source_ns = info.source_timestamp.to_ns();
       if (gated_) {
         std::lock_guard lock(mutex_);
         if (sample.seq() < drop_below_ && !node_.own(info)) continue;  // published before this node joined
-        pending_.push_back(sample);
+        pending_.push_back({sample, source_ns});
         arrived_.fetch_add(1);
       } else {
-        make_visible(sample);
+        make_visible(sample, source_ns);
         arrived_.fetch_add(1);
       }
       node_.notify_arrival();
@@ -327,8 +335,14 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
     node_.add(static_cast<GatedReader*>(this));
   }
 
-  void make_visible(const T& sample) {
-    std::function<void(const T&)> cb;
+  using SourcedCallback = std::function<void(const T&, std::int64_t)>;
+  struct Sourced {
+    T sample;
+    std::int64_t source_ns;
+  };
+
+  void make_visible(const T& sample, std::int64_t source_ns) {
+    SourcedCallback cb;
     {
       std::lock_guard lock(mutex_);
       latest_ = sample;
@@ -342,7 +356,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
       cb = callback_;
     }
     received_.fetch_add(1);
-    if (cb) cb(sample);
+    if (cb) cb(sample, source_ns);
   }
 
   Node& node_;
@@ -354,11 +368,11 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   mutable std::mutex mutex_;
   std::optional<T> latest_;
   std::deque<T> queue_;
-  std::deque<T> pending_;
+  std::deque<Sourced> pending_;
   std::uint64_t released_ = 0;
   std::uint64_t joiner_history_ = 0;
   std::uint64_t drop_below_ = 0;
-  std::function<void(const T&)> callback_;
+  SourcedCallback callback_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> arrived_{0};
   std::atomic<int> matched_{0};

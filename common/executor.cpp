@@ -2,9 +2,12 @@
 
 #include "common/time.hpp"
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace swiftlet {
 namespace {
@@ -40,29 +43,68 @@ LoopTrigger RealTimeExecutor::add_triggered(const std::string& name, double rate
   auto state = std::make_shared<TriggerState>();
   loops_.push_back(Loop{std::move(fn), static_cast<std::int64_t>(1e9 / rate_hz), -1, LoopStats(name, 0.0), state,
                         static_cast<std::int64_t>(1e9 / max_rate_hz), 0});
-  return LoopTrigger([this, state] {
-    {
-      // Under the lock, so that spin() sees either the flag before it waits or the notify after.
-      std::lock_guard lock(mutex_);
-      state->pending = true;
+  const std::size_t index = loops_.size() - 1;  // loops_ is not added to once spin() runs
+  return LoopTrigger([this, index] { fire(index); });
+}
+
+namespace {
+// True on a thread while it runs a loop body: a fire from inside a body (an in-process sample
+// delivered synchronously by the body's own publish) must not run a body inline.
+thread_local bool in_body = false;
+}  // namespace
+
+void RealTimeExecutor::fire(std::size_t index) {
+  Loop& l = loops_[index];
+  {
+    // Under the lock, so that spin() sees either the flag before it waits or the notify after.
+    std::unique_lock lock(mutex_);
+    const bool inline_run = spinning_ && !stop_.load() && !in_body && monotonic_ns() >= due_ns_if_fired(l) &&
+                            run_mutex_.try_lock();
+    if (!inline_run) {
+      l.trigger->pending = true;
       ++fires_;
+      lock.unlock();
+      wake_.notify_one();
+      return;
     }
-    wake_.notify_one();
-  });
+    l.trigger->pending = false;
+  }
+  // The firing thread (a DDS listener) runs the body itself: handing the sample to the executor
+  // thread costs a thread wake-up per hop, 50-100 us on a virtual machine whose idle core must
+  // be woken by an interrupt, against under 2 us for the body.
+  std::lock_guard run_lock(run_mutex_, std::adopt_lock);
+  try {
+    run(l);
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    if (!failure_) failure_ = std::current_exception();
+    stop_.store(true);
+    wake_.notify_all();
+  }
 }
 
 std::int64_t RealTimeExecutor::now_ns() const { return system_ns(); }
 
+std::int64_t RealTimeExecutor::due_ns_if_fired(const Loop& l) const {
+  return std::min(l.next_ns, l.allowed_ns - (kTriggerBurst - 1) * l.min_interval_ns);
+}
+
 std::int64_t RealTimeExecutor::due_ns(const Loop& l) const {
-  if (l.trigger && l.trigger->pending) return std::min(l.next_ns, l.last_start_ns + l.min_interval_ns);
-  return l.next_ns;
+  return l.trigger && l.trigger->pending ? due_ns_if_fired(l) : l.next_ns;
 }
 
 void RealTimeExecutor::spin() {
-  const std::int64_t start = monotonic_ns();
-  for (auto& l : loops_) {
-    l.next_ns = start + l.period_ns;
-    l.last_start_ns = start - l.min_interval_ns;  // a fire before spin() runs at once
+  // Timer slack lets the kernel wake a sleeping thread up to 50 us late (the default for normal
+  // threads) to batch wake-ups; a loop at 512 Hz wants its deadline, so 1 ns.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  {
+    std::lock_guard lock(mutex_);
+    const std::int64_t start = monotonic_ns();
+    for (auto& l : loops_) {
+      l.next_ns = start + l.period_ns;
+      l.allowed_ns = start;  // a fire before spin() runs at once
+    }
+    spinning_ = true;
   }
   while (!stop_.load()) {
     Loop* due = nullptr;
@@ -86,20 +128,41 @@ void RealTimeExecutor::spin() {
         if (stop_.load()) break;
         continue;  // a loop was triggered meanwhile: it may now be due before `due`
       }
+    }
+    std::lock_guard run_lock(run_mutex_);  // waits out a body running inline on a listener thread
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_.load()) break;
+      if (due_ns(*due) > monotonic_ns()) continue;  // an inline run has just done it
       if (due->trigger) due->trigger->pending = false;  // fires from now on give one more run
     }
     run(*due);
   }
+  std::lock_guard lock(mutex_);
+  spinning_ = false;
+  if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 void RealTimeExecutor::run(Loop& l) {
   const std::int64_t t = monotonic_ns();
   l.stats.record_start(t);
-  l.fn(now_ns());
+  in_body = true;
+  try {
+    l.fn(now_ns());
+  } catch (...) {
+    in_body = false;
+    throw;
+  }
+  in_body = false;
+  std::lock_guard lock(mutex_);
   if (l.trigger) {
     // The fallback counts from the last run, whatever started it: no run is ever more than a
     // period after the previous one, and a steady input stream never adds fallback runs.
-    l.last_start_ns = t;
+    // The rate limit is a budget (generic cell rate algorithm): each run moves allowed_ns on by
+    // one interval from no earlier than now, and a run may start up to kTriggerBurst - 1
+    // intervals before allowed_ns. Inputs that come in pairs (an estimate, then the setpoint
+    // made from it) run at once; only a sustained flood is paced at max_rate_hz.
+    l.allowed_ns = std::max(l.allowed_ns, t) + l.min_interval_ns;
     l.next_ns = t + l.period_ns;
     return;
   }

@@ -2,13 +2,14 @@
 // Loops. Component code registers its loops on an Executor and never reads a clock itself, so the
 // same code runs in real time (RealTimeExecutor) and stepped by the lockstep clock. A loop is
 // periodic (add_periodic) or triggered (add_triggered: run on input arrival, with a periodic
-// fallback); either way its body runs on the executor thread, so component state needs no locks.
+// fallback); either way one body runs at a time, so component state needs no locks.
 
 #include "common/loop_stats.hpp"
 
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -22,8 +23,9 @@ namespace swiftlet {
 using LoopFn = std::function<void(std::int64_t stamp_ns)>;
 
 /// Wakes one triggered loop (Executor::add_triggered). Cheap to copy. fire() is safe from any
-/// thread, typically a Subscriber::on_sample callback on the DDS listener thread; it only marks
-/// the loop due and wakes the executor thread, which runs the body. A default-constructed trigger,
+/// thread, typically a Subscriber::on_sample callback on the DDS listener thread; the real-time
+/// executor runs the body right there when it can, else marks the loop due and wakes its own
+/// thread (RealTimeExecutor). A default-constructed trigger,
 /// and the one a lockstep executor returns, does nothing. Do not fire it after its executor is
 /// destroyed (components own the subscribers that fire it and die before the executor).
 class LoopTrigger {
@@ -43,14 +45,18 @@ class LoopTrigger {
 /// without letting a flood of samples take the CPU.
 inline constexpr double kEventMaxRateFactor = 4.0;
 
+/// How many triggered runs may start back to back before the max rate paces them.
+inline constexpr std::int64_t kTriggerBurst = 4;
+
 class Executor {
  public:
   virtual ~Executor() = default;
   /// Runs fn at rate_hz, first at the first tick after spin() starts.
   virtual void add_periodic(const std::string& name, double rate_hz, LoopFn fn) = 0;
-  /// Runs fn on the executor thread as soon as possible after the returned trigger fires: a burst
+  /// Runs fn as soon as possible after the returned trigger fires, never beside another body: a burst
   /// of fires before the run starts gives one run, a fire during a run gives one more run after
-  /// it, and runs start at most at max_rate_hz (>= rate_hz). Without a fire for 1/rate_hz it runs
+  /// it, and runs start at most at max_rate_hz (>= rate_hz) on average, with bursts of up to
+  /// kTriggerBurst runs back to back. Without a fire for 1/rate_hz it runs
   /// anyway, so timeouts and failsafes in fn keep working when the input stops.
   /// This default runs fn as a periodic loop at rate_hz and returns a trigger that does nothing.
   /// That is what lockstep wants: its clock releases inputs once per tick, so a run per due tick
@@ -71,7 +77,11 @@ class Executor {
 /// Loops on CLOCK_MONOTONIC at absolute deadlines (no drift); a loop that falls a period or more
 /// behind skips the missed ticks, counted as overruns, instead of bursting to catch up. Triggered
 /// loops run on fire (rate-limited) or 1/rate_hz after their previous run; their LoopStats have
-/// target 0 Hz (event-driven: achieved rate only, no period error).
+/// target 0 Hz (event-driven: achieved rate only, no period error). A fire while no body runs
+/// and the rate budget allows runs the body at once on the firing thread (inline), so a sample
+/// is acted on in the DDS listener callback that delivered it; otherwise the executor thread
+/// runs it. Either way one body runs at a time, so component state still needs no locks, and
+/// an exception from an inline body stops the executor and comes out of spin().
 class RealTimeExecutor final : public Executor {
  public:
   void add_periodic(const std::string& name, double rate_hz, LoopFn fn) override;
@@ -94,17 +104,25 @@ class RealTimeExecutor final : public Executor {
     LoopStats stats;
     std::shared_ptr<TriggerState> trigger;  // null for periodic loops
     std::int64_t min_interval_ns = 0;       // triggered: 1/max_rate_hz between run starts
-    std::int64_t last_start_ns = 0;         // triggered: start of the previous run
+    std::int64_t allowed_ns = 0;            // triggered: rate budget, see run()
   };
   /// When l is next due, CLOCK_MONOTONIC ns (call with mutex_ held).
   std::int64_t due_ns(const Loop& l) const;
+  /// When a triggered l may run if it is fired now (call with mutex_ held).
+  std::int64_t due_ns_if_fired(const Loop& l) const;
+  /// LoopTrigger::fire() of loops_[index].
+  void fire(std::size_t index);
+  /// Runs a body; the caller holds run_mutex_.
   void run(Loop& l);
 
   std::vector<Loop> loops_;
   std::atomic<bool> stop_{false};
-  std::mutex mutex_;
+  std::mutex mutex_;       // the schedule: every Loop's timing fields, flags, fires_, failure_
+  std::mutex run_mutex_;   // held while a body runs: one body at a time, on whichever thread
   std::condition_variable wake_;
   std::uint64_t fires_ = 0;  // guarded by mutex_: bumped by every fire, so spin() re-plans
+  bool spinning_ = false;    // guarded by mutex_: fires run bodies inline only while spin() runs
+  std::exception_ptr failure_;  // guarded by mutex_: what an inline body threw; spin() rethrows it
 };
 
 }  // namespace swiftlet

@@ -1,5 +1,8 @@
 // The attitude process: copies the newest IMU sample, attitude and setpoint in, computes dt from
 // IMU stamps, runs INDI and publishes attitude/motor_command. Stale setpoints: level at hover.
+// A setpoint made from a newer mocap sample than the last command's is flown at once, solved
+// again on the last gyro sample (IndiController::resolve), so a position correction does not
+// wait for the next gyro sample.
 
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
@@ -35,9 +38,10 @@ class AttitudeNode {
     }
     cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
     if (p.trigger == "event") {
-      // tick() acts once per IMU stamp. With the attitude from the estimator, the estimate made
-      // from an IMU sample arrives just after that sample, so it is the event: running on the
-      // IMU sample would fly every cycle on the previous estimate, one IMU period late.
+      // tick() acts once per gyro sample, and once more for a setpoint made from a new mocap
+      // sample. With the attitude from the estimator, the estimate made from an IMU sample
+      // arrives just after that sample, so it is the event: running on the IMU sample would fly
+      // every cycle on the previous estimate, one IMU period late.
       const LoopTrigger wake = ctx.executor.add_triggered("attitude", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
                                                           [this](std::int64_t t) { tick(t); });
       if (state_sub_) {
@@ -45,6 +49,7 @@ class AttitudeNode {
       } else {
         imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
       }
+      setpoint_sub_->on_sample([wake](const msg::AttitudeSetpoint&) { wake.fire(); });
     } else {
       ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
     }
@@ -116,6 +121,13 @@ class AttitudeNode {
     last_setpoint_ns_ = heard.t_ns;
   }
 
+  // A setpoint made from a newer mocap sample than the last command's, between two gyro
+  // samples: worth a command now rather than at the next gyro sample.
+  bool newer_setpoint(std::int64_t now_ns) const {
+    return flying_ && setpoint_origin_ns_ > commanded_origin_ns_ &&
+           ns_to_s(now_ns - last_setpoint_ns_) <= p_.setpoint_timeout_s;
+  }
+
   void tick(std::int64_t now_ns) {
     take_setpoints(now_ns);
     const auto imu = imu_sub_->latest();
@@ -128,8 +140,9 @@ class AttitudeNode {
       return;
     }
     const auto imu_stamp = static_cast<std::int64_t>(imu->stamp_ns());
-    if (imu_stamp == last_imu_ns_) return;  // nothing new to act on
-    if (!all_finite(imu->w_WB_B())) {
+    const bool new_gyro = imu_stamp != last_imu_ns_;
+    if (!new_gyro && !newer_setpoint(now_ns)) return;  // nothing new to act on
+    if (new_gyro && !all_finite(imu->w_WB_B())) {
       ctx_.node.drops().add(topics::kImu, "nan");
       last_imu_ns_ = imu_stamp;
       return;
@@ -161,10 +174,13 @@ class AttitudeNode {
         sp = level_hover_setpoint(q_WB, failsafe_thrust_N(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
                                                            vz_mps_, cos_tilt));
       }
-      const IndiOutput out = indi_.update(sp, to_eigen(imu->w_WB_B()), q_WB, dt_s);
+      const Eigen::Vector3d w = to_eigen(imu->w_WB_B());
+      const IndiOutput out = new_gyro ? indi_.update(sp, w, q_WB, dt_s) : indi_.resolve(sp, w, q_WB);
+      flying_ = true;
       cmd.rotor_speed_radps(to_array(out.rotor_speed_cmd_radps));
       cmd.origin_ns(std::max(stale ? 0 : setpoint_origin_ns_, state_origin_ns));
       cmd.failsafe(stale);
+      if (!stale) commanded_origin_ns_ = setpoint_origin_ns_;
       if (descending) {
         ctx_.health.set(msg::HEALTH_FAILSAFE, "setpoints stale: level, descending");
       } else if (stale) {
@@ -186,6 +202,8 @@ class AttitudeNode {
   std::string owner_;  // the setpoint writer followed
   AttitudeSetpoint setpoint_;
   std::uint64_t setpoint_origin_ns_ = 0;
+  bool flying_ = false;                     // INDI has run on a setpoint (resolve() has a step to redo)
+  std::uint64_t commanded_origin_ns_ = 0;  // setpoint_origin_ns_ of the last command that flew a setpoint
   std::int64_t last_setpoint_ns_ = -1;
   std::int64_t last_imu_ns_ = -1;
   std::int64_t last_bad_attitude_ns_ = -1;

@@ -22,7 +22,7 @@ struct AttitudeNodeParams {
   void visit(V& v) {
     v.number("rate_hz", rate_hz, 50.0, 4000.0, "Hz, control loop rate");
     v.choice("trigger", trigger, {"periodic", "event"},
-             "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (sensors/imu with attitude_source truth) (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
+             "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (sensors/imu with attitude_source truth) and each guidance/attitude_setpoint arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
     v.choice("attitude_source", attitude_source, {"truth", "estimator"},
              "attitude input: estimator/state, or sim/truth (flying without an estimator, as the demo does)");
     v.number("setpoint_timeout_s", setpoint_timeout_s, 0.005, 5.0,

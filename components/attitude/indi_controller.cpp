@@ -75,23 +75,36 @@ void IndiController::reset(const Eigen::Vector4d& rotor_speed_radps) {
   u_act_ = u.cwiseMax(params_.rotor_speed_min_radps).cwiseMin(params_.rotor_speed_max_radps);
   u_cmd_ = u_act_;
   du_prev_.setZero();
+  du_before_.setZero();
   actuator_filter_.reset(u_act_);
   initialised_ = false;  // the gyro filter starts on the first gyro sample
 }
 
+bool IndiController::inputs_usable(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
+                                   const Eigen::Quaterniond& q_WB) {
+  if (usable(setpoint.q_sp_WB) && std::isfinite(setpoint.thrust_N) && setpoint.w_ff_WB_B.allFinite() &&
+      gyro_w_WB_B.allFinite() && usable(q_WB)) {
+    return true;
+  }
+  ++rejected_inputs_;
+  return false;
+}
+
+IndiOutput IndiController::rejected() const {
+  IndiOutput out;
+  out.rotor_speed_cmd_radps = u_cmd_;
+  out.status = IndiStatus::InputRejected;
+  return out;
+}
+
 IndiOutput IndiController::update(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
                                   const Eigen::Quaterniond& q_WB, double dt_s) {
-  IndiOutput out;
-  if (!usable(setpoint.q_sp_WB) || !std::isfinite(setpoint.thrust_N) || !setpoint.w_ff_WB_B.allFinite() ||
-      !gyro_w_WB_B.allFinite() || !usable(q_WB) || std::isnan(dt_s)) {
+  if (std::isnan(dt_s)) {
     ++rejected_inputs_;
-    out.rotor_speed_cmd_radps = u_cmd_;
-    out.status = IndiStatus::InputRejected;
-    return out;
+    return rejected();
   }
+  if (!inputs_usable(setpoint, gyro_w_WB_B, q_WB)) return rejected();
   const double dt = std::clamp(dt_s, kDtMin_s, kDtMax_s);
-  const double u_max = params_.rotor_speed_max_radps;
-  const double k = params_.rotor_thrust_coefficient;
 
   // Actuator model over the interval that has just passed, under the command sent before it.
   u_act_ += (1.0 - std::exp(-dt / params_.actuator_time_constant_s)) * (u_cmd_ - u_act_);
@@ -101,6 +114,23 @@ IndiOutput IndiController::update(const AttitudeSetpoint& setpoint, const Eigen:
   }
   gyro_filter_.update(gyro_w_WB_B, dt);
   actuator_filter_.update(u_act_, dt);
+  dt_ = dt;
+  du_before_ = du_prev_;
+  return solve(setpoint, gyro_w_WB_B, q_WB);
+}
+
+IndiOutput IndiController::resolve(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
+                                   const Eigen::Quaterniond& q_WB) {
+  if (!initialised_ || !inputs_usable(setpoint, gyro_w_WB_B, q_WB)) return rejected();
+  du_prev_ = du_before_;  // the increment replaces the last one, so it follows the same one
+  return solve(setpoint, gyro_w_WB_B, q_WB);
+}
+
+IndiOutput IndiController::solve(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
+                                 const Eigen::Quaterniond& q_WB) {
+  const double dt = dt_;
+  const double u_max = params_.rotor_speed_max_radps;
+  const double k = params_.rotor_thrust_coefficient;
   const Eigen::Vector3d& wdot_f = gyro_filter_.derivative();
   const Eigen::Vector4d& u_f = actuator_filter_.value();
 
@@ -130,6 +160,7 @@ IndiOutput IndiController::update(const AttitudeSetpoint& setpoint, const Eigen:
   du_prev_ = u_cmd_ - u_f;
   if (saturated) ++saturated_updates_;
 
+  IndiOutput out;
   out.rotor_speed_cmd_radps = u_cmd_;
   out.status = saturated ? IndiStatus::Saturated : IndiStatus::Ok;
   out.w_sp_WB_B = w_sp;

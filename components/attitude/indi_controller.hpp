@@ -65,6 +65,16 @@ class IndiController {
   IndiOutput update(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
                     const Eigen::Quaterniond& q_WB, double dt_s);
 
+  /// The last step again with a new setpoint or attitude, for inputs that arrive between two
+  /// gyro samples (a setpoint made from a new mocap sample) so that they act at once rather
+  /// than at the next update(). The filters and the actuator model stay where update() left
+  /// them; the new command replaces the last one. The actuator model then integrates the new
+  /// command over the whole interval, which overstates it by the part of the interval that the
+  /// replaced command was out: at most one gyro period of one command, well inside the model's
+  /// error. Before the first update() it returns InputRejected.
+  IndiOutput resolve(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
+                     const Eigen::Quaterniond& q_WB);
+
   const IndiParams& params() const { return params_; }
   std::uint64_t rejected_inputs() const { return rejected_inputs_; }
   std::uint64_t saturated_updates() const { return saturated_updates_; }
@@ -74,6 +84,11 @@ class IndiController {
  private:
   Eigen::Vector4d allocate(const Eigen::Matrix4d& B, const Eigen::Vector4d& rhs, const Eigen::Vector4d& u_f,
                            bool& saturated) const;
+  /// Counts and returns false for NaN/inf or degenerate inputs.
+  bool inputs_usable(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B, const Eigen::Quaterniond& q_WB);
+  IndiOutput rejected() const;
+  /// The control law on the current filter state (after update() advanced it).
+  IndiOutput solve(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B, const Eigen::Quaterniond& q_WB);
 
   IndiParams params_;
   Eigen::Matrix<double, 3, 4> g1_;
@@ -85,6 +100,8 @@ class IndiController {
   Eigen::Vector4d u_act_{Eigen::Vector4d::Zero()};     // rad/s, actuator model state
   Eigen::Vector4d u_cmd_{Eigen::Vector4d::Zero()};     // rad/s, last command
   Eigen::Vector4d du_prev_{Eigen::Vector4d::Zero()};   // rad/s, last u_cmd - u_f
+  Eigen::Vector4d du_before_{Eigen::Vector4d::Zero()}; // rad/s, du_prev_ as the last update() found it
+  double dt_ = 1.0 / 512.0;                            // s, clamped dt of the last update()
   bool initialised_ = false;
   std::uint64_t rejected_inputs_ = 0;
   std::uint64_t saturated_updates_ = 0;

@@ -1,6 +1,6 @@
 // The estimator process: predicts with every sensors/imu sample, corrects with every mocap/pose
 // sample at its stamp, and publishes estimator/state once the first mocap sample has given it a
-// position.
+// position: for every IMU sample, and in event mode also for every accepted mocap sample.
 
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
@@ -31,8 +31,10 @@ class EstimatorNode {
     mocap_sub_ = ctx.node.subscriber<msg::MocapPose>(topics::kMocapPose, "sensor", 64);
     state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "estimate", p.ownership_strength);
     if (p.trigger == "event") {
-      // Both inputs wake it: an IMU sample is what publishes an estimate; a mocap sample is folded
-      // in at once, so the run on the next IMU sample has only that sample left to do.
+      // Both inputs wake it, and both publish an estimate: a mocap sample is folded in and the
+      // corrected estimate (still stamped with the last IMU sample) goes out at once, so the
+      // position loop does not wait up to an IMU period for it.
+      publish_on_mocap_ = true;
       const LoopTrigger wake = ctx.executor.add_triggered("estimator", p.loop_rate_hz,
                                                           kEventMaxRateFactor * p.loop_rate_hz,
                                                           [this](std::int64_t t) { tick(t); });
@@ -63,7 +65,9 @@ class EstimatorNode {
     return any;
   }
 
-  void take_mocap() {
+  /// Returns whether a sample was accepted.
+  bool take_mocap() {
+    bool any = false;
     mocap_sub_->drain([&](const msg::MocapPose& s) {
       MocapInput m;
       m.stamp_ns = static_cast<std::int64_t>(s.stamp_ns());
@@ -74,18 +78,20 @@ class EstimatorNode {
       const MocapResult r = est_.add_mocap(m);
       if (r == MocapResult::Accepted) {
         ++window_accepted_;
+        any = true;
       } else {
         ctx_.node.drops().add(topics::kMocapPose, to_string(r));
       }
     });
+    return any;
   }
 
   void tick(std::int64_t now_ns) {
     // IMU first so that the history covers the stamps of the mocap samples that follow.
     const bool new_imu = take_imu();
-    take_mocap();
+    const bool new_mocap = take_mocap();
     update_health(now_ns);
-    if (!new_imu || !est_.initialized()) return;
+    if (!(new_imu || (publish_on_mocap_ && new_mocap)) || !est_.initialized()) return;
     const Estimate e = est_.estimate();
     msg::StateEstimate out;
     out.stamp_ns(static_cast<std::uint64_t>(e.filter.stamp_ns));
@@ -135,6 +141,7 @@ class EstimatorNode {
   std::int64_t window_start_ns_ = -1;
   std::uint64_t window_accepted_ = 0;
   double mocap_rate_hz_ = 0.0;
+  bool publish_on_mocap_ = false;  // event mode: an accepted mocap sample publishes an estimate too
   std::unique_ptr<Subscriber<msg::ImuSample>> imu_sub_;
   std::unique_ptr<Subscriber<msg::MocapPose>> mocap_sub_;
   std::unique_ptr<Publisher<msg::StateEstimate>> state_pub_;

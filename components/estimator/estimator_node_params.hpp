@@ -19,7 +19,7 @@ struct EstimatorNodeParams {
              "Hz, node loop; it predicts with every new IMU sample and publishes one estimate per tick with new IMU "
              "data (twice the IMU rate keeps the added delay under half an IMU period)");
     v.choice("trigger", trigger, {"periodic", "event"},
-             "periodic: run at the rate on the newest inputs; event: run on each sensors/imu or mocap/pose arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
+             "periodic: run at the rate on the newest inputs; event: run on each sensors/imu or mocap/pose arrival and publish an estimate for each accepted mocap sample too (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,
              "exclusive-ownership strength of estimator/state (primary 20, a hot standby 10)");
     v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass_kg, drag_coefficient_kgps, gravity_mps2)");

@@ -1,6 +1,6 @@
 # The recording format (SQLite), shared by the recorder, export and report.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)  # GLOBAL: tests read recordings directly
 add_library(swiftlet_recording STATIC recording.cpp)
 target_link_libraries(swiftlet_recording PUBLIC swiftlet_root_include PRIVATE PkgConfig::SQLITE3 swiftlet_warnings)
 

@@ -61,8 +61,8 @@ class RecorderNode {
   void add(const std::string& topic, const char* profile) {
     recording_.add_topic(topic, TypeSupportOf<T>::name);
     auto sub = ctx_.node.subscriber<T>(topic, profile, 0);
-    sub->on_sample([this, topic](const T& s) {
-      RawSample r{topic, s.seq(), static_cast<std::int64_t>(s.stamp_ns()), ctx_.executor.now_ns(), serialize(s)};
+    sub->on_sample_sourced([this, topic](const T& s, std::int64_t source_ns) {
+      RawSample r{topic, s.seq(), static_cast<std::int64_t>(s.stamp_ns()), ctx_.executor.now_ns(), serialize(s), source_ns};
       std::lock_guard lock(mutex_);
       buffer_.push_back(std::move(r));
     });

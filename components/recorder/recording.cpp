@@ -18,6 +18,14 @@ struct Statement {
   sqlite3_stmt* stmt = nullptr;
 };
 
+bool has_column(sqlite3* db, const char* table, const char* column) {
+  sqlite3_stmt* stmt = nullptr;
+  const std::string sql = std::string("SELECT ") + column + " FROM " + table + " LIMIT 0";
+  const bool ok = sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK;
+  sqlite3_finalize(stmt);
+  return ok;
+}
+
 std::string text(sqlite3_stmt* s, int col) {
   const auto* p = sqlite3_column_text(s, col);
   return p ? reinterpret_cast<const char*>(p) : "";
@@ -39,7 +47,9 @@ Recording::Recording(const std::string& path, Mode mode) : path_(path) {
     exec("PRAGMA synchronous=NORMAL");
     exec("CREATE TABLE IF NOT EXISTS topics(name TEXT PRIMARY KEY, type TEXT NOT NULL)");
     exec("CREATE TABLE IF NOT EXISTS samples(id INTEGER PRIMARY KEY, topic TEXT NOT NULL, seq INTEGER NOT NULL, "
-         "stamp_ns INTEGER NOT NULL, recv_ns INTEGER NOT NULL, data BLOB NOT NULL)");
+         "stamp_ns INTEGER NOT NULL, recv_ns INTEGER NOT NULL, data BLOB NOT NULL, source_ns INTEGER NOT NULL DEFAULT 0)");
+    // Recordings written before source_ns existed gain the column (0 for their samples).
+    if (!has_column(db_, "samples", "source_ns")) exec("ALTER TABLE samples ADD COLUMN source_ns INTEGER NOT NULL DEFAULT 0");
     exec("CREATE INDEX IF NOT EXISTS samples_topic ON samples(topic, id)");
     exec("CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)");
     exec("CREATE TABLE IF NOT EXISTS events(id INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, kind TEXT NOT NULL, "
@@ -69,13 +79,14 @@ void Recording::append(const std::vector<RawSample>& samples) {
   if (samples.empty()) return;
   exec("BEGIN");
   {
-    Statement s(db_, "INSERT INTO samples(topic, seq, stamp_ns, recv_ns, data) VALUES(?, ?, ?, ?, ?)", path_);
+    Statement s(db_, "INSERT INTO samples(topic, seq, stamp_ns, recv_ns, data, source_ns) VALUES(?, ?, ?, ?, ?, ?)", path_);
     for (const auto& r : samples) {
       sqlite3_bind_text(s.stmt, 1, r.topic.c_str(), -1, SQLITE_TRANSIENT);
       sqlite3_bind_int64(s.stmt, 2, static_cast<sqlite3_int64>(r.seq));
       sqlite3_bind_int64(s.stmt, 3, r.stamp_ns);
       sqlite3_bind_int64(s.stmt, 4, r.recv_ns);
       sqlite3_bind_blob(s.stmt, 5, r.data.data(), static_cast<int>(r.data.size()), SQLITE_TRANSIENT);
+      sqlite3_bind_int64(s.stmt, 6, r.source_ns);
       if (sqlite3_step(s.stmt) != SQLITE_DONE) {
         const std::string err = sqlite3_errmsg(db_);
         exec("ROLLBACK");
@@ -124,7 +135,10 @@ std::vector<Recording::Event> Recording::events() const {
 }
 
 void Recording::for_each(const std::string& topic, const std::function<void(const RawSample&)>& f) const {
-  Statement s(db_, "SELECT seq, stamp_ns, recv_ns, data FROM samples WHERE topic = ? ORDER BY id", path_);
+  const char* sql = has_column(db_, "samples", "source_ns")
+                        ? "SELECT seq, stamp_ns, recv_ns, data, source_ns FROM samples WHERE topic = ? ORDER BY id"
+                        : "SELECT seq, stamp_ns, recv_ns, data, 0 FROM samples WHERE topic = ? ORDER BY id";
+  Statement s(db_, sql, path_);
   sqlite3_bind_text(s.stmt, 1, topic.c_str(), -1, SQLITE_TRANSIENT);
   RawSample r;
   r.topic = topic;
@@ -134,6 +148,7 @@ void Recording::for_each(const std::string& topic, const std::function<void(cons
     r.recv_ns = sqlite3_column_int64(s.stmt, 2);
     const auto* p = static_cast<const unsigned char*>(sqlite3_column_blob(s.stmt, 3));
     r.data.assign(p, p + sqlite3_column_bytes(s.stmt, 3));
+    r.source_ns = sqlite3_column_int64(s.stmt, 4);
     f(r);
   }
 }

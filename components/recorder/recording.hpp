@@ -3,12 +3,18 @@
 // later replay can publish them again), plus run metadata and launcher events.
 //
 //   topics(name TEXT PRIMARY KEY, type TEXT)
-//   samples(id INTEGER PRIMARY KEY, topic TEXT, seq INTEGER, stamp_ns INTEGER, recv_ns INTEGER, data BLOB)
+//   samples(id INTEGER PRIMARY KEY, topic TEXT, seq INTEGER, stamp_ns INTEGER, recv_ns INTEGER, data BLOB,
+//           source_ns INTEGER)
 //   meta(key TEXT PRIMARY KEY, value TEXT)
 //   events(id INTEGER PRIMARY KEY, t_ns INTEGER, kind TEXT, detail TEXT)
 //
 // recv_ns is the time the recorder saw the sample: sim time in lockstep, the system clock in
-// real time (so recv_ns - stamp_ns is the transport latency).
+// real time (so recv_ns - stamp_ns is the transport latency). source_ns is the writer's system
+// clock at write() (the DDS source timestamp), in both modes: the difference of two samples'
+// source_ns is the time between their publications, which is how the benchmark measures the
+// software latency from a mocap sample to the motor command that used it without counting the
+// recorder's own hops. It is wall time, so it differs between otherwise identical lockstep runs,
+// and the CSV export leaves it out.
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +39,7 @@ struct RawSample {
   std::int64_t stamp_ns = 0;
   std::int64_t recv_ns = 0;
   std::vector<unsigned char> data;  // CDR, as Fast DDS serializes it (encapsulation header included)
+  std::int64_t source_ns = 0;       // writer's CLOCK_REALTIME ns at write(); 0 if unknown
 };
 
 /// Opens (creating if needed) a recording. Not thread-safe: one owner thread.

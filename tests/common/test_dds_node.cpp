@@ -1,10 +1,12 @@
 // In-process DDS round trips. Each test uses its own domain id (tests/README.md lists them) so
 // ctest can run them in parallel.
 #include "common/dds_node.hpp"
+#include "common/time.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 namespace {
@@ -41,6 +43,29 @@ TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
   EXPECT_EQ(seqs, (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
   EXPECT_EQ(sub->latest()->stamp_ns(), 1004u);
   EXPECT_EQ(pub->published(), 5u);
+}
+
+TEST(DdsNode, SourcedCallbackGetsTheWritersWriteTime) {
+  Node a(NodeOptions{"a", 201, ""});
+  Node b(NodeOptions{"b", 201, ""});
+  auto pub = a.publisher<msg::Health>("y/health", "service");
+  auto sub = b.subscriber<msg::Health>("y/health", "service");
+  std::mutex m;
+  std::vector<std::pair<std::int64_t, std::int64_t>> seen;  // source_ns, time seen
+  sub->on_sample_sourced([&](const msg::Health&, std::int64_t source_ns) {
+    std::lock_guard lock(m);
+    seen.emplace_back(source_ns, system_ns());
+  });
+  ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1 && pub->matched_subscribers() == 1; }));
+  const std::int64_t before = system_ns();
+  msg::Health h;
+  ASSERT_TRUE(pub->publish(h));
+  ASSERT_TRUE(wait_for([&] { return sub->received() == 1; }));
+  std::lock_guard lock(m);
+  ASSERT_EQ(seen.size(), 1u);
+  // A millisecond either side: the DDS clock may round; what matters is the system clock.
+  EXPECT_GE(seen[0].first, before - 1'000'000);
+  EXPECT_LE(seen[0].first, seen[0].second + 1'000'000);
 }
 
 TEST(DdsNode, QueueOverflowIsCounted) {

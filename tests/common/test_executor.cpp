@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 namespace {
 
@@ -39,7 +42,7 @@ struct Spinner {
 
 constexpr double kSlowFallbackHz = 0.05;  // 20 s: never reached within a test
 
-TEST(TriggeredLoop, RunsOnTheExecutorThreadWhenFired) {
+TEST(TriggeredLoop, RunsOnTheFiringThreadWhenNoBodyRuns) {
   RealTimeExecutor exec;
   std::atomic<int> runs{0};
   std::thread::id ran_on;
@@ -54,10 +57,61 @@ TEST(TriggeredLoop, RunsOnTheExecutorThreadWhenFired) {
   ASSERT_TRUE(eventually([&] { return runs.load() == 1; }));
   trig.fire();
   ASSERT_TRUE(eventually([&] { return runs.load() == 2; }));
-  const std::thread::id spin_thread = s.thread.get_id();
   s.join();
-  EXPECT_EQ(ran_on, spin_thread);
-  EXPECT_NE(ran_on, std::this_thread::get_id());
+  EXPECT_EQ(ran_on, std::this_thread::get_id());  // inline: no hand-off to the executor thread
+}
+
+TEST(TriggeredLoop, NeverRunsBesideAnotherBody) {
+  RealTimeExecutor exec;
+  std::atomic<int> inside{0}, most{0}, triggered{0}, periodic{0};
+  auto body = [&](std::atomic<int>& count) {
+    return [&](std::int64_t) {
+      const int n = ++inside;
+      most = std::max(most.load(), n);
+      std::this_thread::sleep_for(200us);
+      --inside;
+      ++count;
+    };
+  };
+  const LoopTrigger trig = exec.add_triggered("t", kSlowFallbackHz, 100000.0, body(triggered));
+  exec.add_periodic("p", 1000.0, body(periodic));
+  Spinner s(exec);
+  std::atomic<bool> done{false};
+  std::vector<std::thread> firing;
+  for (int i = 0; i < 3; ++i) {
+    firing.emplace_back([&] {
+      while (!done.load()) {
+        trig.fire();
+        std::this_thread::sleep_for(100us);
+      }
+    });
+  }
+  const bool ran = eventually([&] { return triggered.load() >= 50 && periodic.load() >= 50; });
+  done = true;
+  for (auto& t : firing) t.join();
+  s.join();
+  EXPECT_TRUE(ran) << "triggered " << triggered.load() << ", periodic " << periodic.load();
+  EXPECT_EQ(most.load(), 1);
+}
+
+TEST(TriggeredLoop, AnExceptionFromAnInlineBodyComesOutOfSpin) {
+  RealTimeExecutor exec;
+  const LoopTrigger trig =
+      exec.add_triggered("t", kSlowFallbackHz, 1000.0, [](std::int64_t) { throw std::runtime_error("body failed"); });
+  std::exception_ptr thrown;
+  std::thread t([&] {
+    try {
+      exec.spin();
+    } catch (...) {
+      thrown = std::current_exception();
+    }
+  });
+  std::this_thread::sleep_for(20ms);  // spinning: the fire runs the body inline, here
+  EXPECT_NO_THROW(trig.fire());       // a DDS listener thread must never see it
+  t.join();
+  ASSERT_TRUE(thrown);
+  EXPECT_THROW(std::rethrow_exception(thrown), std::runtime_error);
+  EXPECT_TRUE(exec.stopped());
 }
 
 TEST(TriggeredLoop, FiresBeforeSpinGiveOneRun) {
@@ -84,13 +138,14 @@ TEST(TriggeredLoop, ABurstDuringARunGivesOneMoreRun) {
     }
   });
   Spinner s(exec);
-  trig.fire();
+  std::thread first([&] { trig.fire(); });  // may run the (blocking) first body inline
   ASSERT_TRUE(eventually([&] { return in_first.load(); }));
   std::thread burst([&] {
     for (int i = 0; i < 1000; ++i) trig.fire();
   });
   burst.join();
   release = true;
+  first.join();
   ASSERT_TRUE(eventually([&] { return runs.load() >= 2; }));
   std::this_thread::sleep_for(100ms);
   s.join();
@@ -121,9 +176,24 @@ TEST(TriggeredLoop, MaxRateBoundsRunsUnderConstantFiring) {
   while (std::chrono::steady_clock::now() - start < 300ms) trig.fire();
   s.join();
   const double elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // At most one run per 50 ms, plus the first; a slow machine only gives fewer.
+  // At most one run per 50 ms after a burst of kTriggerBurst; a slow machine only gives fewer.
   EXPECT_GE(runs.load(), 1);
-  EXPECT_LE(runs.load(), static_cast<int>(elapsed_s * 20.0) + 2);
+  EXPECT_LE(runs.load(), static_cast<int>(elapsed_s * 20.0) + static_cast<int>(swiftlet::kTriggerBurst) + 1);
+}
+
+TEST(TriggeredLoop, ABurstRunsWithoutWaitingForTheMaxRate) {
+  RealTimeExecutor exec;
+  std::atomic<int> runs{0};
+  // 1 Hz max: without the burst budget, the second run would wait a second.
+  const LoopTrigger trig = exec.add_triggered("t", kSlowFallbackHz, 1.0, [&](std::int64_t) { ++runs; });
+  Spinner s(exec);
+  for (int i = 0; i < static_cast<int>(swiftlet::kTriggerBurst); ++i) {
+    trig.fire();
+    EXPECT_TRUE(eventually([&] { return runs.load() == i + 1; }, 500ms)) << "run " << i + 1;
+  }
+  trig.fire();  // the budget is spent: this one waits for the max rate
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(runs.load(), static_cast<int>(swiftlet::kTriggerBurst));
 }
 
 TEST(TriggeredLoop, PeriodicLoopsKeepRunningBesideIt) {

@@ -282,7 +282,10 @@ TEST(TopicTools, NothingPublishedSaysSo) {
   EXPECT_NE(r.output.find("plant/health: no samples in the last 1 s"), std::string::npos) << r.output;
 }
 
-// Processes started with "--domain <domain>", other than except (as in test_launch.cpp).
+// Component processes (swiftlet_<name>) started with "--domain <domain>", other than except. A
+// child the launcher has forked but not yet exec'd carries the launcher's command line, so the
+// executable's name is checked too: counting those, the wait below once saw six processes that
+// were five a moment later.
 std::size_t processes_on_domain(int domain, pid_t except) {
   std::size_t n = 0;
   for (const auto& entry : fs::directory_iterator("/proc")) {
@@ -290,6 +293,8 @@ std::size_t processes_on_domain(int domain, pid_t except) {
     if (name.find_first_not_of("0123456789") != std::string::npos || std::stoi(name) == except) continue;
     std::ifstream f(entry.path() / "cmdline");
     std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string exe = fs::path(all.substr(0, all.find('\0'))).filename().string();
+    if (exe.rfind("swiftlet_", 0) != 0) continue;
     if (all.find(std::string("--domain") + '\0' + std::to_string(domain) + '\0') != std::string::npos) ++n;
   }
   return n;

@@ -1,5 +1,5 @@
 # Metrics, CSV export, comparison and the HTML report, on synthetic recordings.
 swiftlet_gtest(test_report
-  SOURCES test_metrics.cpp test_export.cpp test_compare.cpp test_build_report.cpp
-  LIBS swiftlet_report)
+  SOURCES test_metrics.cpp test_export.cpp test_compare.cpp test_build_report.cpp test_recording.cpp
+  LIBS swiftlet_report PkgConfig::SQLITE3)
 target_compile_definitions(test_report PRIVATE SWIFTLET_TEST_TMP="${CMAKE_BINARY_DIR}/test-runs/report")

@@ -17,6 +17,9 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--set", o->set, "component.key=value parameter override (repeatable)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_option("--rt-priority", o->rt_priority,
+                  "SCHED_FIFO priority (1-99) for every component but the recorder; 0: the default scheduler")
+      ->check(CLI::Range(0, 99));
   cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")
       ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([o] { throw CLI::RuntimeError(run_launch(*o)); });

@@ -154,6 +154,11 @@ std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
   if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
     for (const auto& kv : it->second) set(kv);
   }
+  // The recorder stays under the default scheduler: it reads every topic, and at real-time
+  // priority a backlog of its own could take the CPU from the loops.
+  if (o_.rt_priority > 0 && c.executable != "recorder") {
+    a.insert(a.end(), {"--rt-priority", std::to_string(o_.rt_priority)});
+  }
   if (lockstep_) {
     if (c.executable == "plant") {
       int followers = 1;  // the launcher

@@ -17,6 +17,7 @@ struct LaunchOptions {
   int domain = -1;                       // -1: SWIFTLET_DOMAIN, else one derived from the pid
   bool quiet = false;                    // no progress line
   double lockstep_timeout_s = 10.0;      // s of wall time a lockstep tick may take before it is an error
+  int rt_priority = 0;                   // SCHED_FIFO priority for every component but the recorder (0: off)
 };
 
 /// Runs a scenario end to end and returns the exit code: 0 when it completed and every
