@@ -76,6 +76,15 @@ add_test(NAME scenario.realtime_smoke
 # CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
 set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
+# Real time, event-driven: the estimator publishes on mocap, attitude re-solves for setpoints
+# from new mocap samples, bodies run inline on the listener threads; the flight still meets the
+# scenario's expectations (domain 142).
+add_test(NAME scenario.realtime_event
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet
+    --set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event
+    --domain 142 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_event)
+set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
+
 # Ctrl-C and a crashing component leave no process behind (domains 124-125).
 swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
 target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
