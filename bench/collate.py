@@ -203,7 +203,7 @@ def run_info(prefix):
 
 
 MODES = (("rt", "periodic"), ("rt_event", "event"), ("rt_fifo", "periodic, SCHED_FIFO"),
-         ("rt_event_fifo", "event, SCHED_FIFO"))
+         ("rt_event_fifo", "event, SCHED_FIFO"), ("rt_event_fifo_pinned", "event, SCHED_FIFO, one CPU"))
 runs = {mode: run_info(prefix) for prefix, mode in MODES if os.path.exists(os.path.join(work, f"{prefix}.rc"))}
 
 
@@ -225,11 +225,13 @@ outcomes = ", ".join(f"{mode}: outcome {r[0].get('outcome', 'n/a')}, launcher ex
 P("")
 P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
-P("The same scenario up to four times in this run: **periodic** (each process polls its newest inputs at its own "
+P("The same scenario up to five times in this run: **periodic** (each process polls its newest inputs at its own "
   "rate), **event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
   "estimator runs on each IMU or mocap sample and publishes for both, guidance on each estimate, attitude on each "
   "estimate and each setpoint, each run inline on the DDS listener thread that delivered the sample) and both again "
-  "with `--rt-priority 50` (**SCHED_FIFO**: every component but the recorder; only where the machine allows it). Mocap and plant are periodic in all. The aim "
+  "with `--rt-priority 50` (**SCHED_FIFO**: every component but the recorder; only where the machine allows it), "
+  "and event-driven under SCHED_FIFO once more with `--cpus <last CPU>` (**one CPU**: every component but the "
+  "recorder on that CPU, the recorder free to use the others). Mocap and plant are periodic in all. The aim "
   "figure is the software latency, from the write of a mocap sample by the mocap process to the write of the first "
   "motor command that used it, both taken from the DDS source times in the recording; the rows above it add the "
   "simulated Optitrack link (latency 10 ms + up to 2 ms jitter) and the 120 Hz sample age.")
@@ -256,7 +258,7 @@ for mode, (m, rc, procs, probe) in runs.items():
               f"p50 150, p99 500 | {fmt(v['p50'] / 150, 2)}x, {fmt(v['p99'] / 500, 2)}x |")
     for key, label in (("mocap_to_estimate", "stage: mocap/pose written -> first estimate from it written"),
                        ("estimate_to_setpoint", "stage: that estimate -> first setpoint from it written"),
-                       ("setpoint_to_command", "stage: that setpoint -> first motor command from it written")):
+                       ("setpoint_to_command", "stage: that setpoint -> first motor command after it with its origin written")):
         v = pe.get("stages_us", {}).get(key, {})
         if v.get("count"):
             P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | | |")
@@ -270,7 +272,7 @@ for mode, (m, rc, procs, probe) in runs.items():
             lu = tm["latency_us"]
             P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {mode} | {fmt(lu.get('p50'))} | "
               f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
-for mode in ("event", "event, SCHED_FIFO"):
+for mode in ("event", "event, SCHED_FIFO", "event, SCHED_FIFO, one CPU"):
     if mode not in runs:
         continue
     full = runs[mode][0].get("e2e_latency_us", {})

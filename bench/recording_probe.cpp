@@ -127,7 +127,14 @@ int main(int argc, char** argv) {
     };
     const auto est_first = first_written(topics::kState, msg::StateEstimate{});
     const auto sp_first = first_written(topics::kAttitudeSetpoint, msg::AttitudeSetpoint{});
-    const auto cmd_first = first_written(topics::kMotorCommand, msg::MotorCommand{});
+    // Every command's write per origin: the first command carrying an origin may come from the
+    // estimate (attitude reads its attitude) before the setpoint made from it; the stage counts
+    // from the setpoint to the first command after it.
+    std::unordered_map<std::uint64_t, std::vector<std::int64_t>> cmd_writes;
+    rec.for_each(topics::kMotorCommand, [&](const recorder::RawSample& s) {
+      msg::MotorCommand m;
+      if (s.source_ns > 0 && deserialize(s.data, m) && m.origin_ns() > 0) cmd_writes[m.origin_ns()].push_back(s.source_ns);
+    });
     std::vector<double> to_estimate, to_setpoint, to_command;
     for (const auto& [origin, mocap_ns] : mocap_source) {
       const auto e = est_first.find(origin);
@@ -136,8 +143,10 @@ int main(int argc, char** argv) {
       const auto sp = sp_first.find(origin);
       if (sp == sp_first.end()) continue;
       to_setpoint.push_back(double(sp->second - e->second) * 1e-3);
-      const auto c = cmd_first.find(origin);
-      if (c != cmd_first.end()) to_command.push_back(double(c->second - sp->second) * 1e-3);
+      const auto c = cmd_writes.find(origin);
+      if (c == cmd_writes.end()) continue;
+      const auto after = std::find_if(c->second.begin(), c->second.end(), [&](std::int64_t w) { return w >= sp->second; });
+      if (after != c->second.end()) to_command.push_back(double(*after - sp->second) * 1e-3);
     }
     out["e2e"]["stages_us"] = {{"mocap_to_estimate", percentiles(to_estimate)},
                                {"estimate_to_setpoint", percentiles(to_setpoint)},

@@ -1,9 +1,11 @@
 #include "common/component.hpp"
 
 #include <sched.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <sstream>
 
 namespace swiftlet {
 
@@ -16,6 +18,45 @@ std::string apply_rt_priority(int priority) {
     return std::string("sched_setscheduler(SCHED_FIFO) failed: ") + std::strerror(err) +
            (err == EPERM ? " (needs root or CAP_SYS_NICE, or an rtprio limit: ulimit -r)" : "");
   }
+  return {};
+}
+
+namespace {
+
+// The CPUs of list ("1", "0,2-3") into set; "" or what is wrong with it.
+std::string parse_cpu_list(const std::string& list, cpu_set_t& set) {
+  const long n_cpus = sysconf(_SC_NPROCESSORS_ONLN);
+  const std::string allowed =
+      "allowed: CPU numbers 0 to " + std::to_string(n_cpus - 1) + " and ranges, comma-separated, e.g. 1 or 0,2-3";
+  CPU_ZERO(&set);
+  auto number = [](const std::string& text) {
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 6) return -1L;
+    return std::stol(text);
+  };
+  std::stringstream items(list);
+  for (std::string item; std::getline(items, item, ',');) {
+    const auto dash = item.find('-');
+    const long lo = number(item.substr(0, dash));
+    const long hi = dash == std::string::npos ? lo : number(item.substr(dash + 1));
+    if (lo < 0 || hi < lo || hi >= n_cpus) return "'" + item + "' is not a CPU of this machine; " + allowed;
+    for (long c = lo; c <= hi; ++c) CPU_SET(static_cast<int>(c), &set);
+  }
+  if (CPU_COUNT(&set) == 0) return "no CPU named; " + allowed;
+  return {};
+}
+
+}  // namespace
+
+std::string cpu_list_error(const std::string& list) {
+  cpu_set_t set;
+  return parse_cpu_list(list, set);
+}
+
+std::string apply_cpu_affinity(const std::string& list) {
+  if (list.empty()) return {};
+  cpu_set_t set;
+  if (const std::string err = parse_cpu_list(list, set); !err.empty()) return err;
+  if (sched_setaffinity(0, sizeof(set), &set) != 0) return std::string("sched_setaffinity failed: ") + std::strerror(errno);
   return {};
 }
 
@@ -40,6 +81,8 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--rt-priority", o.rt_priority,
                  "run every thread under SCHED_FIFO at this priority, 1-99 (0: the default scheduler)")
       ->check(CLI::Range(0, 99));
+  app.add_option("--cpus", o.cpus, "run every thread on these CPUs only, e.g. 1 or 0,2-3 (default: any)")
+      ->check(cpu_list_error);
 }
 
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node) {

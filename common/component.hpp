@@ -47,12 +47,20 @@ struct CommonOptions {
   double lockstep_end_s = 0.0;         // master: stop after this sim time, s (0: never)
   double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
   int rt_priority = 0;                 // --rt-priority: SCHED_FIFO priority of every thread (0: off)
+  std::string cpus;                    // --cpus: CPUs every thread may run on, "1" or "0,2-3" (empty: any)
 };
 
 /// Puts the calling thread, and so every thread it starts afterwards, under SCHED_FIFO at
 /// priority (1..99); 0 leaves the default policy. Returns "" or why it failed (the process then
 /// runs on under the default policy).
 std::string apply_rt_priority(int priority);
+
+/// "" when list names CPUs of this machine ("1", "0,2-3"), else what is wrong and what is allowed.
+std::string cpu_list_error(const std::string& list);
+
+/// Restricts the calling thread, and so every thread it starts afterwards, to the CPUs of list;
+/// empty leaves them free. Returns "" or why not (the process then runs on every CPU).
+std::string apply_cpu_affinity(const std::string& list);
 
 /// The executor the options ask for: real time, lockstep follower or lockstep master.
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node);
@@ -98,6 +106,11 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
     log->warn("--rt-priority {}: {}; running under the default scheduler", opts.rt_priority, err);
   } else if (opts.rt_priority > 0) {
     log->info("SCHED_FIFO priority {}", opts.rt_priority);
+  }
+  if (const std::string err = apply_cpu_affinity(opts.cpus); !err.empty()) {
+    log->warn("--cpus '{}': {}; running on every CPU", opts.cpus, err);
+  } else if (!opts.cpus.empty()) {
+    log->info("on CPUs {}", opts.cpus);
   }
 
   // Signals are blocked before DDS starts its threads; the executor they stop comes later.

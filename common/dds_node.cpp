@@ -186,17 +186,38 @@ std::vector<GatedReader*> Node::readers() const {
   return readers_;
 }
 
-void Node::notify_arrival() {
+void Node::notify_arrival(const GatedReader* source) {
+  bool wake = false;
   {
     std::lock_guard lock(arrival_mutex_);
     ++arrivals_;
+    wake = source == nullptr || waiting_for_any_ > 0 || waiting_for_.count(source) > 0;
   }
-  arrival_cv_.notify_all();
+  if (wake) arrival_cv_.notify_all();
 }
 
-bool Node::wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout) {
+bool Node::wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout,
+                            const GatedReader* only) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock lock(arrival_mutex_);
+  // Registered before pred() is first checked, under the mutex that notify_arrival() takes, so
+  // an arrival between the check and the wait still wakes it.
+  if (only) {
+    ++waiting_for_[only];
+  } else {
+    ++waiting_for_any_;
+  }
+  struct Unregister {
+    Node& n;
+    const GatedReader* only;
+    ~Unregister() {
+      if (!only) {
+        --n.waiting_for_any_;
+      } else if (--n.waiting_for_[only] == 0) {
+        n.waiting_for_.erase(only);
+      }
+    }
+  } unregister{*this, only};
   while (!pred()) {
     // Arrivals bump the counter under the mutex, so a notification between pred() and the wait
     // is not lost.

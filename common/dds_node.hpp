@@ -131,10 +131,15 @@ class Node {
   /// Every writer of this node (lockstep start-up handshake).
   std::vector<CountedWriter*> writers() const;
 
-  /// Wakes wait_for_arrival(); readers call it for every sample.
-  void notify_arrival();
-  /// Blocks until pred() holds (checked on every arrival) or timeout; returns pred().
-  bool wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout);
+  /// Wakes wait_for_arrival(): readers call it for every sample with themselves as source;
+  /// without a source (stop()) it wakes every wait.
+  void notify_arrival(const GatedReader* source = nullptr);
+  /// Blocks until pred() holds or timeout; returns pred(). pred() is checked again on every
+  /// arrival, or with `only` on arrivals on that reader alone (and source-less notifications):
+  /// a lockstep follower waiting for the clock need not wake for each input that comes in
+  /// meanwhile, and each such wake-up costs a thread switch.
+  bool wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout,
+                        const GatedReader* only = nullptr);
 
  private:
   template <class T>
@@ -174,7 +179,9 @@ class Node {
   std::vector<GatedReader*> readers_;
   std::mutex arrival_mutex_;
   std::condition_variable arrival_cv_;
-  std::uint64_t arrivals_ = 0;
+  std::uint64_t arrivals_ = 0;                          // guarded by arrival_mutex_
+  int waiting_for_any_ = 0;                             // guarded by arrival_mutex_: waits without `only`
+  std::map<const GatedReader*, int> waiting_for_;       // guarded by arrival_mutex_: waits per `only` reader
 };
 
 /// Writes samples of T; counts what it published (the lockstep protocol reads the count).
@@ -264,8 +271,9 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   /// Like on_sample(), with the writer's system clock (CLOCK_REALTIME ns) at write(): the DDS
   /// source timestamp, so a reader can tell transport latency from the time it took to see it.
   void on_sample_sourced(std::function<void(const T&, std::int64_t source_ns)> callback) {
+    auto shared = callback ? std::make_shared<const SourcedCallback>(std::move(callback)) : nullptr;
     std::lock_guard lock(mutex_);
-    callback_ = std::move(callback);
+    callback_ = std::move(shared);
   }
 
   /// Samples made visible so far.
@@ -319,7 +327,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
         make_visible(sample, source_ns);
         arrived_.fetch_add(1);
       }
-      node_.notify_arrival();
+      node_.notify_arrival(this);
     }
   }
 
@@ -342,7 +350,9 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   };
 
   void make_visible(const T& sample, std::int64_t source_ns) {
-    SourcedCallback cb;
+    // A shared pointer, not a copy of the std::function: copying one whose captures exceed its
+    // small buffer allocates, once per sample.
+    std::shared_ptr<const SourcedCallback> cb;
     {
       std::lock_guard lock(mutex_);
       latest_ = sample;
@@ -356,7 +366,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
       cb = callback_;
     }
     received_.fetch_add(1);
-    if (cb) cb(sample, source_ns);
+    if (cb) (*cb)(sample, source_ns);
   }
 
   Node& node_;
@@ -372,7 +382,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   std::uint64_t released_ = 0;
   std::uint64_t joiner_history_ = 0;
   std::uint64_t drop_below_ = 0;
-  SourcedCallback callback_;
+  std::shared_ptr<const SourcedCallback> callback_;
   std::atomic<std::uint64_t> received_{0};
   std::atomic<std::uint64_t> arrived_{0};
   std::atomic<int> matched_{0};

@@ -174,7 +174,7 @@ void LockstepFollower::spin() {
       next_hello = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
     }
     node_.wait_for_arrival([&] { return stop_.load() || clock_sub_->received() > seen; },
-                           std::chrono::milliseconds(admitted_ ? 200 : 20));
+                           std::chrono::milliseconds(admitted_ ? 200 : 20), clock_sub_.get());
     std::vector<msg::Clock> ticks;
     seen += clock_sub_->drain([&](const msg::Clock& c) { ticks.push_back(c); });
     for (const auto& c : ticks) {
@@ -213,7 +213,7 @@ void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_
         const auto it = acked_.find(participant);
         return stop_.load() || (it != acked_.end() && it->second >= stamp_ns);
       },
-      options_.timeout);
+      options_.timeout, done_sub_.get());
   if (!acked && !stop_.load()) {
     throw LockstepError("lockstep: '" + participant + "' did not acknowledge the tick at " + std::to_string(stamp_ns) +
                         " ns, so it cannot be ended after it");
@@ -478,7 +478,7 @@ void LockstepMaster::spin() {
             });
             return stop_.load() || acked.size() >= live_.size();
           },
-          std::chrono::milliseconds(100));
+          std::chrono::milliseconds(100), done_sub_.get());
       if (complete || std::chrono::steady_clock::now() > deadline) break;
       // A joiner's clock reader may match a moment after its first tick was sent (the clock is
       // volatile); followers ignore a tick they have answered.

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sched.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -103,6 +105,39 @@ TEST(Processes, BadParameterFileNamesTheFile) {
 TEST(Processes, UnknownFlagIsAUsageError) {
   const Finished r = run_to_end({bin("swiftlet_attitude"), "--no-such-flag"}, "bad_flag");
   EXPECT_EQ(r.status.code, 2) << r.output;
+}
+
+TEST(Processes, BadCpuListIsAUsageErrorNamingWhatIsAllowed) {
+  for (const std::string list : {"99999", "1-0", "a", ""}) {
+    const Finished r = run_to_end({bin("swiftlet_attitude"), "--domain", "220", "--cpus", list}, "bad_cpus");
+    EXPECT_EQ(r.status.code, 2) << list << ": " << r.output;
+    EXPECT_NE(r.output.find("--cpus"), std::string::npos) << r.output;
+    if (!list.empty()) {
+      EXPECT_NE(r.output.find("allowed: CPU numbers 0 to"), std::string::npos) << r.output;
+    }
+  }
+}
+
+// Scheduling is applied before DDS starts its threads, so every thread of the process has it.
+TEST(Processes, RtPriorityAndCpusApplyToEveryThread) {
+  const std::string out = temp_file("sched.out");
+  ChildProcess p({bin("swiftlet_mocap"), "--domain", "225", "--cpus", "0", "--rt-priority", "1"},
+                 {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, out);
+  namespace fs = std::filesystem;
+  const fs::path tasks = fs::path("/proc") / std::to_string(p.pid()) / "task";
+  ASSERT_TRUE(wait_for([&] { return std::distance(fs::directory_iterator(tasks), fs::directory_iterator{}) >= 4; }, 20s))
+      << "the DDS threads did not start";
+  const bool fifo_allowed = read_file(out).find("running under the default scheduler") == std::string::npos;
+  for (const auto& t : fs::directory_iterator(tasks)) {
+    const std::string status = read_file((t.path() / "status").string());
+    EXPECT_NE(status.find("Cpus_allowed_list:\t0\n"), std::string::npos) << t.path() << "\n" << status;
+    const pid_t tid = static_cast<pid_t>(std::stoi(t.path().filename().string()));
+    if (fifo_allowed) {
+      EXPECT_EQ(sched_getscheduler(tid), SCHED_FIFO) << t.path();
+    }
+  }
+  EXPECT_TRUE(p.terminate(10s).exited);
+  if (!fifo_allowed) std::cout << "SCHED_FIFO not allowed here; the process said so and ran on\n";
 }
 
 TEST(Processes, PlantPublishesHealthAndStopsCleanlyOnSigterm) {

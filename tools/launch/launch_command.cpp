@@ -1,5 +1,6 @@
 #include "tools/launch/launch_command.hpp"
 
+#include "common/component.hpp"
 #include "tools/launch/launcher.hpp"
 
 namespace swiftlet::launch {
@@ -20,6 +21,8 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--rt-priority", o->rt_priority,
                   "SCHED_FIFO priority (1-99) for every component but the recorder; 0: the default scheduler")
       ->check(CLI::Range(0, 99));
+  cmd->add_option("--cpus", o->cpus, "CPU list (1, 0,2-3) for every component but the recorder; default: any")
+      ->check(cpu_list_error);
   cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")
       ->check(CLI::Range(0.1, 3600.0));
   cmd->callback([o] { throw CLI::RuntimeError(run_launch(*o)); });

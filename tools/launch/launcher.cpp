@@ -154,10 +154,11 @@ std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
   if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
     for (const auto& kv : it->second) set(kv);
   }
-  // The recorder stays under the default scheduler: it reads every topic, and at real-time
-  // priority a backlog of its own could take the CPU from the loops.
-  if (o_.rt_priority > 0 && c.executable != "recorder") {
-    a.insert(a.end(), {"--rt-priority", std::to_string(o_.rt_priority)});
+  // The recorder stays under the default scheduler and free to use any CPU: it reads every
+  // topic, and at real-time priority a backlog of its own could take the CPU from the loops.
+  if (c.executable != "recorder") {
+    if (o_.rt_priority > 0) a.insert(a.end(), {"--rt-priority", std::to_string(o_.rt_priority)});
+    if (!o_.cpus.empty()) a.insert(a.end(), {"--cpus", o_.cpus});
   }
   if (lockstep_) {
     if (c.executable == "plant") {
