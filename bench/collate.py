@@ -214,9 +214,14 @@ def loop_rows(probe):
             yield name, lp, h
 
 
-def worst_periodic_error(probe):
-    """The largest p99 period error among the run's loops at >= 500 Hz that ran periodically, us."""
-    errs = [lp["period_error_p99_us"] for _, lp, _ in loop_rows(probe) if lp["target_hz"] >= 500]
+def is_512(lp):
+    return abs(lp["target_hz"] - 512.0) < 0.5
+
+
+def worst_periodic_error(probe, pick=is_512):
+    """The largest p99 period error among the run's periodic loops that pick() selects (the aim's
+    512 Hz loops by default: plant, and guidance and attitude where they are periodic), us."""
+    errs = [lp["period_error_p99_us"] for _, lp, _ in loop_rows(probe) if pick(lp)]
     return max(errs) if errs else None
 
 
@@ -244,7 +249,9 @@ for mode, (m, rc, procs, probe) in runs.items():
     res["end_to_end"]["modes"][mode] = {"launcher_rc": rc, "outcome": m.get("outcome"), "e2e_latency_us": e2e,
                                         "recording_e2e": pe, "topics": m.get("topics"), "processes": procs,
                                         "health": probe.get("health"),
-                                        "worst_periodic_loop_error_p99_us": worst_periodic_error(probe)}
+                                        "worst_512hz_loop_error_p99_us": worst_periodic_error(probe),
+                                        "worst_1khz_loop_error_p99_us": worst_periodic_error(
+                                            probe, lambda lp: lp["target_hz"] >= 900)}
     if e2e:
         P(f"| mocap sample -> motor command that used it (us) | {mode} | {fmt(e2e.get('p50'))} | {fmt(e2e.get('p99'))} | "
           f"{fmt(e2e.get('max'))} | {pe.get('age_us', {}).get('count', '')} | p50 150, p99 500 | "
@@ -263,7 +270,7 @@ for mode, (m, rc, procs, probe) in runs.items():
         if v.get("count"):
             P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | | |")
     w = worst_periodic_error(probe)
-    P(f"| worst p99 period error of the periodic loops at >= 500 Hz (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
+    P(f"| worst p99 period error of the periodic 512 Hz loops (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
       f"{fmt(w / 200 if w is not None else None, 2)}x |")
 for mode, (m, rc, procs, probe) in runs.items():
     for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
@@ -299,11 +306,13 @@ for mode, (m, rc, procs, probe) in runs.items():
               f"{fmt(err / 200.0, 2)}x | {last} |")
         else:
             P(f"| {mode} | {name} | {lp['name']} | event | {fmt(ach)} | | n/a | | {last} |")
-        if tgt >= 500 and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
+        if is_512(lp) and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
             loop_ok[mode] = False
 for mode, ok in loop_ok.items():
     w = worst_periodic_error(runs[mode][3])
-    aims.append((f"512 Hz loops with p99 period error < 200 us ({mode})", f"worst {fmt(w)} us (loops table)", ok))
+    k = worst_periodic_error(runs[mode][3], lambda lp: lp["target_hz"] >= 900)
+    aims.append((f"512 Hz loops with p99 period error < 200 us ({mode})",
+                 f"worst {fmt(w)} us (the 1 kHz mocap and estimator loops: {fmt(k)} us)", ok))
 for mode, (m, rc, procs, probe) in runs.items():
     P("")
     P(f"Processes, {mode} (sampled from /proc every 0.25 s while the run lasted):")

@@ -106,6 +106,18 @@ void RealTimeExecutor::spin() {
     }
     spinning_ = true;
   }
+  // However spin() ends (stop, or a body's exception), no body may run after it returns: no
+  // new inline run starts once spinning_ is false, and one under way is waited out.
+  struct EndSpin {
+    RealTimeExecutor& e;
+    ~EndSpin() {
+      {
+        std::lock_guard lock(e.mutex_);
+        e.spinning_ = false;
+      }
+      std::lock_guard wait(e.run_mutex_);
+    }
+  } end_spin{*this};
   while (!stop_.load()) {
     Loop* due = nullptr;
     {
@@ -139,7 +151,6 @@ void RealTimeExecutor::spin() {
     run(*due);
   }
   std::lock_guard lock(mutex_);
-  spinning_ = false;
   if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
