@@ -214,6 +214,11 @@ def loop_rows(probe):
             yield name, lp, h
 
 
+def median_window(lp):
+    """The loop's typical p99 period error: the median over its Health windows (about 0.5 s each)."""
+    return lp.get("window_p99_median_us", lp["period_error_p99_us"])
+
+
 def is_512(lp):
     return abs(lp["target_hz"] - 512.0) < 0.5
 
@@ -221,7 +226,7 @@ def is_512(lp):
 def worst_periodic_error(probe, pick=is_512):
     """The largest p99 period error among the run's periodic loops that pick() selects (the aim's
     512 Hz loops by default: plant, and guidance and attitude where they are periodic), us."""
-    errs = [lp["period_error_p99_us"] for _, lp, _ in loop_rows(probe) if pick(lp)]
+    errs = [median_window(lp) for _, lp, _ in loop_rows(probe) if pick(lp)]
     return max(errs) if errs else None
 
 
@@ -270,7 +275,7 @@ for mode, (m, rc, procs, probe) in runs.items():
         if v.get("count"):
             P(f"| {label} | {mode} | {fmt(v.get('p50'))} | {fmt(v.get('p99'))} | {fmt(v.get('max'))} | {v['count']} | | |")
     w = worst_periodic_error(probe)
-    P(f"| worst p99 period error of the periodic 512 Hz loops (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
+    P(f"| p99 period error of the periodic 512 Hz loops, median window, worst loop (us) | {mode} | | {fmt(w)} | | | aim < 200 | "
       f"{fmt(w / 200 if w is not None else None, 2)}x |")
 for mode, (m, rc, procs, probe) in runs.items():
     for t in ("sensors/imu", "mocap/pose", "estimator/state", "guidance/attitude_setpoint", "attitude/motor_command"):
@@ -289,30 +294,33 @@ for mode in ("event", "event, SCHED_FIFO", "event, SCHED_FIFO, one CPU"):
         aims.append((f"e2e p50 <= 150 us ({mode})", f"{fmt(sw['p50'])} us{tail}", sw["p50"] <= 150))
         aims.append((f"e2e p99 <= 500 us ({mode})", f"{fmt(sw['p99'])} us", sw["p99"] <= 500))
 P("")
-P("Loops, from each process's last `Health` in the recording (target `event`: a triggered loop, which runs on "
-  "input arrival and at its configured rate without input; it has no nominal period, so no period error):")
+P("Loops, from the `Health` reports in the recording. Each report carries the p99 period error of the window "
+  "since the one before (about 0.5 s); the table shows the median window (the run's typical p99, which the aim "
+  "is judged on), the worst window and the last one. Target `event`: a triggered loop, which runs on input "
+  "arrival and at its configured rate without input; it has no nominal period, so no period error.")
 P("")
-P("| mode | process | loop | target Hz | achieved Hz | achieved / target | p99 period error us | anchor (aim < 200 us) | Health reports recorded, last at t s |")
-P("|---|---|---|---|---|---|---|---|---|")
+P("| mode | process | loop | target Hz | achieved Hz | achieved / target | p99 period error us: median window | worst window | last window | anchor (aim < 200 us, median) | Health reports recorded, last at t s |")
+P("|---|---|---|---|---|---|---|---|---|---|---|")
 loop_ok = {}
 for mode, (m, rc, procs, probe) in runs.items():
     loop_ok[mode] = True
     t0_ns = (probe.get("truth") or {}).get("first_stamp_ns", 0)
     for name, lp, h in loop_rows(probe):
-        tgt, ach, err = lp["target_hz"], lp["achieved_hz"], lp["period_error_p99_us"]
+        tgt, ach, err = lp["target_hz"], lp["achieved_hz"], median_window(lp)
         last = f"{h.get('reports')}, {fmt((h.get('stamp_ns', 0) - t0_ns) * 1e-9, 1)}"
         if tgt:
             P(f"| {mode} | {name} | {lp['name']} | {fmt(tgt)} | {fmt(ach)} | {fmt(ach / tgt, 3)} | {fmt(err)} | "
-              f"{fmt(err / 200.0, 2)}x | {last} |")
+              f"{fmt(lp.get('window_p99_worst_us'))} | {fmt(lp['period_error_p99_us'])} | {fmt(err / 200.0, 2)}x | {last} |")
         else:
-            P(f"| {mode} | {name} | {lp['name']} | event | {fmt(ach)} | | n/a | | {last} |")
+            P(f"| {mode} | {name} | {lp['name']} | event | {fmt(ach)} | | n/a | | | | {last} |")
         if is_512(lp) and (err >= 200 or abs(ach - tgt) > 0.02 * tgt):
             loop_ok[mode] = False
 for mode, ok in loop_ok.items():
     w = worst_periodic_error(runs[mode][3])
     k = worst_periodic_error(runs[mode][3], lambda lp: lp["target_hz"] >= 900)
+    tail = max((lp.get("window_p99_worst_us", 0) for _, lp, _ in loop_rows(runs[mode][3]) if is_512(lp)), default=None)
     aims.append((f"512 Hz loops with p99 period error < 200 us ({mode})",
-                 f"worst {fmt(w)} us (the 1 kHz mocap and estimator loops: {fmt(k)} us)", ok))
+                 f"median window {fmt(w)} us, worst window {fmt(tail)} us (1 kHz mocap and estimator loops: {fmt(k)} us)", ok))
 for mode, (m, rc, procs, probe) in runs.items():
     P("")
     P(f"Processes, {mode} (sampled from /proc every 0.25 s while the run lasted):")

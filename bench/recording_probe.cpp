@@ -1,6 +1,7 @@
 // Reads what bench/run needs from a run's recording.sqlite and prints it as JSON:
 //   health: per "<name>/health" topic, the last Health report (state and each loop's target and
-//           achieved rate and p99 period error) and how many reports there were;
+//           achieved rate and p99 period error, with the median and worst p99 over every
+//           report's window but the first) and how many reports there were;
 //   truth:  count and first/last stamp_ns and recv_ns of sim/truth (sim time span of the run);
 //   topics: sample count per topic;
 //   e2e:    mocap-to-motor-command latency split at the recorder's arrival of the mocap sample:
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <unordered_map>
 #include <string>
 
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
       msg::Health last;
       std::int64_t last_stamp = 0;
       std::uint64_t n = 0, bad = 0;
+      std::map<std::string, std::vector<double>> windows;  // loop -> p99 period error of each report's window
       rec.for_each(topic, [&](const recorder::RawSample& s) {
         msg::Health h;
         if (!deserialize(s.data, h)) {
@@ -64,13 +67,23 @@ int main(int argc, char** argv) {
         ++n;
         last = h;
         last_stamp = s.stamp_ns;
+        for (const auto& l : h.loops()) windows[std::string(l.name().c_str())].push_back(l.period_error_p99_us());
       });
       nlohmann::json loops = nlohmann::json::array();
       for (const auto& l : last.loops()) {
-        loops.push_back({{"name", std::string(l.name().c_str())},
+        const std::string name = l.name().c_str();
+        // Each Health report covers the window since the one before (about 0.5 s): the median
+        // window is the run's typical p99, the worst window its tail.
+        std::vector<double> w = windows[name];
+        if (w.size() > 1) w.erase(w.begin());  // the first window includes start-up
+        std::sort(w.begin(), w.end());
+        loops.push_back({{"name", name},
                          {"target_hz", l.target_hz()},
                          {"achieved_hz", l.achieved_hz()},
-                         {"period_error_p99_us", l.period_error_p99_us()}});
+                         {"period_error_p99_us", l.period_error_p99_us()},
+                         {"window_p99_median_us", w.empty() ? 0.0 : w[w.size() / 2]},
+                         {"window_p99_worst_us", w.empty() ? 0.0 : w.back()},
+                         {"windows", w.size()}});
       }
       out["health"][topic.substr(0, topic.size() - suffix.size())] = {
           {"reports", n}, {"undecodable", bad}, {"state", int(last.state())}, {"detail", std::string(last.detail().c_str())},
