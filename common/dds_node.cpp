@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include "common/paths.hpp"
 
@@ -57,6 +58,23 @@ void load_profiles(const std::string& file) {
   loaded = file;
 }
 
+// SWIFTLET_TRANSPORT: "shm" (or unset) keeps Fast DDS's built-in transports, shared memory and
+// data sharing between processes of one host; "udp" uses UDPv4 only and no data sharing, so
+// that this process shares no memory with its peers. A process killed (SIGKILL) while a Fast
+// DDS thread of it holds a lock in a shared segment leaves that lock held: its peers then block
+// on it and fail after 10 s with "Interprocess mutex timeout". Processes that a scenario kills
+// run with udp.
+bool udp_only() {
+  static const bool udp = [] {
+    const char* env = std::getenv("SWIFTLET_TRANSPORT");
+    const std::string v = env ? env : "";
+    if (v.empty() || v == "shm") return false;
+    if (v == "udp") return true;
+    throw DdsError("SWIFTLET_TRANSPORT='" + v + "' is not a transport; allowed: shm, udp");
+  }();
+  return udp;
+}
+
 }  // namespace
 
 Node::Node(NodeOptions options) : options_(std::move(options)) {
@@ -76,6 +94,10 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   // never received acknowledgements (its reliable writers filled up).
   const int id = options_.participant_id >= 0 ? options_.participant_id : participant_id_from_env();
   if (id >= 0) pqos.wire_protocol().participant_id = id;
+  if (udp_only()) {
+    pqos.transport().use_builtin_transports = false;
+    pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  }
   participant_ = factory->create_participant(options_.domain_id, pqos);
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
   guid_prefix_ = participant_->guid().guidPrefix;
@@ -124,6 +146,7 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
                    topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
   }
   if (strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*strength);
+  if (udp_only()) qos.data_sharing().off();
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
   if (!w) throw DdsError("cannot create a writer on '" + topic->get_name() + "' with profile '" + profile + "'");
   return w;
@@ -144,6 +167,7 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
   joiner_history = for_joiners && qos.history().kind == dds::KEEP_LAST_HISTORY_QOS
                        ? static_cast<std::uint64_t>(qos.history().depth)
                        : 0;
+  if (udp_only()) qos.data_sharing().off();
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;

@@ -125,4 +125,20 @@ TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
   EXPECT_NE(detail.find("guidance exited unexpectedly (signal 11"), std::string::npos) << detail;
 }
 
+TEST(Launch, ScenarioTransportMustBeShmOrUdp) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_transport";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = (dir / "bad.yaml").string();
+  std::ofstream(scenario) << "flightplan: flightplans/forward.yaml\ncomponents:\n  plant: {transport: tcp}\n";
+  ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--quiet", "--out", (dir / "run").string()},
+                 {}, (dir / "launch.log").string());
+  ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
+  const ExitStatus s = *p.poll();
+  std::ifstream f(dir / "launch.log");
+  const std::string log((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
+  EXPECT_NE(log.find("key 'transport': value 'tcp' is not allowed; allowed: shm, udp"), std::string::npos) << log;
+}
+
 }  // namespace

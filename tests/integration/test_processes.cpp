@@ -107,6 +107,16 @@ TEST(Processes, UnknownFlagIsAUsageError) {
   EXPECT_EQ(r.status.code, 2) << r.output;
 }
 
+TEST(Processes, UnknownTransportIsNamedWithTheAllowedOnes) {
+  const std::string out = temp_file("bad_transport.out");
+  ChildProcess p({bin("swiftlet_plant"), "--domain", "220"},
+                 {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}, {"SWIFTLET_TRANSPORT", "tcp"}}, out);
+  ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
+  EXPECT_EQ(p.poll()->code, 1) << read_file(out);
+  EXPECT_NE(read_file(out).find("SWIFTLET_TRANSPORT='tcp' is not a transport; allowed: shm, udp"), std::string::npos)
+      << read_file(out);
+}
+
 TEST(Processes, BadCpuListIsAUsageErrorNamingWhatIsAllowed) {
   for (const std::string list : {"99999", "1-0", "a", ""}) {
     const Finished r = run_to_end({bin("swiftlet_attitude"), "--domain", "220", "--cpus", list}, "bad_cpus");

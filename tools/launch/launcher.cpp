@@ -186,6 +186,7 @@ void Launcher::start(const ComponentSpec& c) {
   // on that port was seen not to hear from them. Past the last id, Fast DDS probes for one.
   std::map<std::string, std::string> env;
   if (next_participant_id_ <= kMaxParticipantId) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(next_participant_id_++);
+  env["SWIFTLET_TRANSPORT"] = c.transport;
   auto proc = std::make_unique<ChildProcess>(argv_for(c), env,
                                              logs_ + "/" + c.name + ".out");
   std::lock_guard lock(mutex_);
@@ -484,7 +485,7 @@ int Launcher::run() {
     }
   }
   if (!s_.find("recorder")) {
-    s_.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never"});
+    s_.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never", s_.transport});
   }
   plan_ = guidance::load_flightplan(resolve_deploy_path(s_.flightplan));
   domain_ = o_.domain >= 0 ? o_.domain : domain_from_env(1 + static_cast<int>(getpid() % 230));

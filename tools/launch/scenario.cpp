@@ -91,7 +91,7 @@ Scenario load_scenario(const std::string& path) {
   }
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
-             "crash_speed_mps", "arena", "components", "faults", "expect"},
+             "crash_speed_mps", "arena", "components", "faults", "expect", "transport"},
             path);
   Scenario s;
   s.path = path;
@@ -101,6 +101,7 @@ Scenario load_scenario(const std::string& path) {
   s.mode = choice(root, "mode", path, {"lockstep", "realtime"}, s.mode);
   s.seed = get<std::uint64_t>(root, "seed", path, "a non-negative integer", s.seed);
   s.controller = choice(root, "controller", path, {"bangbang", "bangbang-comp", "pid"}, s.controller);
+  s.transport = choice(root, "transport", path, {"shm", "udp"}, s.transport);
   s.flightplan = get<std::string>(root, "flightplan", path, "a file path", "");
   if (s.flightplan.empty()) throw ParamError(path + ": key 'flightplan' is required (a file in deploy/flightplans/)");
   s.end = choice(root, "end", path, {"flightplan", "duration"}, s.end);
@@ -118,7 +119,7 @@ Scenario load_scenario(const std::string& path) {
 
   const YAML::Node comps = root["components"];
   if (!comps.IsMap() || comps.size() == 0) {
-    throw ParamError(path + ": key 'components' must be a map of instance names to {executable, params, set, start, restart}");
+    throw ParamError(path + ": key 'components' must be a map of instance names to {executable, params, set, start, restart, transport}");
   }
   std::set<std::string> names;
   for (const auto& kv : comps) {
@@ -126,13 +127,14 @@ Scenario load_scenario(const std::string& path) {
     c.name = kv.first.as<std::string>();
     const std::string where = path + ": components." + c.name;
     const YAML::Node n = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
-    only_keys(n, {"executable", "params", "set", "start", "restart"}, where);
+    only_keys(n, {"executable", "params", "set", "start", "restart", "transport"}, where);
     c.executable = choice(n, "executable", where, {"plant", "mocap", "estimator", "guidance", "attitude", "recorder"},
                           c.name);
     c.params = get<std::string>(n, "params", where, "a file path", "");
     c.set = overrides(n, where);
     c.start = get<bool>(n, "start", where, "true or false", true);
     c.restart = choice(n, "restart", where, {"never", "on-failure"}, "never");
+    c.transport = choice(n, "transport", where, {"shm", "udp"}, s.transport);
     names.insert(c.name);
     s.components.push_back(c);
   }

@@ -15,6 +15,7 @@ struct ComponentSpec {
   std::vector<std::string> set;        // key=value overrides, in order
   bool start = true;                   // false: started only by a `start` fault
   std::string restart = "never";       // never | on-failure
+  std::string transport = "shm";       // shm | udp: SWIFTLET_TRANSPORT of the process (udp for one a fault kills)
 };
 
 struct Fault {
@@ -41,6 +42,7 @@ struct Scenario {
   std::string mode = "lockstep";       // lockstep | realtime
   std::uint64_t seed = 1;
   std::string controller = "bangbang"; // bangbang | bangbang-comp | pid
+  std::string transport = "shm";       // shm | udp: every component's default (ComponentSpec::transport)
   std::string flightplan;              // flightplan file
   std::string end = "flightplan";      // flightplan: done + settle_s completes the run; duration: timeout_s does
   double timeout_s = 30.0;             // s, the run ends as "timeout" after this (end: flightplan)
