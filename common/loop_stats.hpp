@@ -17,8 +17,8 @@ struct LoopReport {
   std::uint64_t overruns = 0;     // ticks skipped because the loop ran late by a period or more
 };
 
-/// Collects the start times of one loop and summarizes them per window. Not thread-safe: owned
-/// by the executor thread that runs the loop.
+/// Collects the start times of one loop and summarizes them per window. Not thread-safe: used
+/// only by whoever runs the loop's body, one at a time (the executor serializes them).
 class LoopStats {
  public:
   LoopStats(std::string name, double target_hz) : report_{std::move(name), target_hz} {
