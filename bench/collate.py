@@ -135,7 +135,7 @@ def ddsperf(path):
 
 
 cy = ddsperf(os.path.join(work, "ddsperf_ping.txt"))
-hops = {"default": load("hop_default.json"), "udpv4": load("hop_udp.json"), "cyclone_ddsperf": cy}
+hops = {"default": load("hop_default.json"), "udpv4": load("hop_udpv4.json"), "cyclone_ddsperf": cy}
 res["dds_hop"] = hops
 cy_oneway = cy["rtt_p50_us"] / 2 if cy else None
 P("| path | samples | lost | p50 | p99 | max | anchor | ratio p50 / anchor |")

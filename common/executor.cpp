@@ -70,8 +70,9 @@ void RealTimeExecutor::fire(std::size_t index) {
     l.trigger->pending = false;
   }
   // The firing thread (a DDS listener) runs the body itself: handing the sample to the executor
-  // thread costs a thread wake-up per hop, 50-100 us on a virtual machine whose idle core must
-  // be woken by an interrupt, against under 2 us for the body.
+  // thread costs a thread wake-up per hop; running inline cut two hops of the event-driven
+  // rectangle by 50 and 34 us p50 (mocap to estimate, estimate to setpoint) on the 2-core CI
+  // machine, against under 2 us for the body.
   std::lock_guard run_lock(run_mutex_, std::adopt_lock);
   try {
     run(l);

@@ -124,7 +124,7 @@ class AttitudeNode {
   // A setpoint made from a newer mocap sample than the last command's, between two gyro
   // samples: worth a command now rather than at the next gyro sample.
   bool newer_setpoint(std::int64_t now_ns) const {
-    return flying_ && setpoint_origin_ns_ > commanded_origin_ns_ &&
+    return indi_.has_step() && setpoint_origin_ns_ > commanded_origin_ns_ &&
            ns_to_s(now_ns - last_setpoint_ns_) <= p_.setpoint_timeout_s;
   }
 
@@ -176,7 +176,6 @@ class AttitudeNode {
       }
       const Eigen::Vector3d w = to_eigen(imu->w_WB_B());
       const IndiOutput out = new_gyro ? indi_.update(sp, w, q_WB, dt_s) : indi_.resolve(sp, w, q_WB);
-      flying_ = true;
       cmd.rotor_speed_radps(to_array(out.rotor_speed_cmd_radps));
       cmd.origin_ns(std::max(stale ? 0 : setpoint_origin_ns_, state_origin_ns));
       cmd.failsafe(stale);
@@ -202,7 +201,6 @@ class AttitudeNode {
   std::string owner_;  // the setpoint writer followed
   AttitudeSetpoint setpoint_;
   std::uint64_t setpoint_origin_ns_ = 0;
-  bool flying_ = false;                     // INDI has run on a setpoint (resolve() has a step to redo)
   std::uint64_t commanded_origin_ns_ = 0;  // setpoint_origin_ns_ of the last command that flew a setpoint
   std::int64_t last_setpoint_ns_ = -1;
   std::int64_t last_imu_ns_ = -1;

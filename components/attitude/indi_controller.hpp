@@ -76,6 +76,8 @@ class IndiController {
                      const Eigen::Quaterniond& q_WB);
 
   const IndiParams& params() const { return params_; }
+  /// True once update() has run since the last reset(): resolve() has a step to solve again.
+  bool has_step() const { return initialised_; }
   std::uint64_t rejected_inputs() const { return rejected_inputs_; }
   std::uint64_t saturated_updates() const { return saturated_updates_; }
   /// Rotor speed the actuator model believes the motors have now, rad/s.

@@ -55,6 +55,7 @@ Recording::Recording(const std::string& path, Mode mode) : path_(path) {
     exec("CREATE TABLE IF NOT EXISTS events(id INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, kind TEXT NOT NULL, "
          "detail TEXT NOT NULL)");
   }
+  has_source_ = has_column(db_, "samples", "source_ns");
 }
 
 Recording::~Recording() { sqlite3_close(db_); }
@@ -135,7 +136,7 @@ std::vector<Recording::Event> Recording::events() const {
 }
 
 void Recording::for_each(const std::string& topic, const std::function<void(const RawSample&)>& f) const {
-  const char* sql = has_column(db_, "samples", "source_ns")
+  const char* sql = has_source_
                         ? "SELECT seq, stamp_ns, recv_ns, data, source_ns FROM samples WHERE topic = ? ORDER BY id"
                         : "SELECT seq, stamp_ns, recv_ns, data, 0 FROM samples WHERE topic = ? ORDER BY id";
   Statement s(db_, sql, path_);

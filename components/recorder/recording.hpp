@@ -74,6 +74,7 @@ class Recording {
   void exec(const char* sql) const;
   std::string path_;
   sqlite3* db_ = nullptr;
+  bool has_source_ = true;  // samples.source_ns exists (false in a read-only recording older than it)
 };
 
 }  // namespace swiftlet::recorder
