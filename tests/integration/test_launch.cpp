@@ -123,6 +123,10 @@ TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
   EXPECT_EQ(m["outcome"], "aborted");
   const std::string detail = m["outcome_detail"];
   EXPECT_NE(detail.find("guidance exited unexpectedly (signal 11"), std::string::npos) << detail;
+  // What the launcher printed shows the end of the crashed component's log.
+  std::ifstream printed(r.out + ".log");
+  const std::string text((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("lines of logs/guidance.out:\n  | "), std::string::npos) << text;
 }
 
 TEST(Launch, ScenarioTransportMustBeShmOrUdp) {

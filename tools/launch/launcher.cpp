@@ -82,6 +82,7 @@ class Launcher {
   /// `swiftlet ctl` requests (real time): applied like faults, answered on param/reply.
   void take_ctl_requests();
   std::string ctl(const std::string& command, const std::string& args, bool& ok);
+  void print_log_tail(const std::string& log) const;
   int finish();
 
   Scenario s_;
@@ -96,6 +97,7 @@ class Launcher {
   std::vector<Child> children_;
   std::vector<recorder::Recording::Event> events_;
   std::string outcome_, outcome_detail_;
+  std::string failed_log_;  // the log of the first component that exited unexpectedly
 
   Executor* executor_ = nullptr;
   LockstepFollower* follower_ = nullptr;
@@ -224,8 +226,8 @@ void Launcher::watch_children() {
       for (auto& ch : children_) {
         if (!ch.proc || ch.stopping) continue;
         if (auto st = ch.proc->poll()) {
-          const std::string what = ch.spec->name + " exited unexpectedly (" + st->describe() + "); see logs/" +
-                                   ch.spec->name + ".out";
+          const std::string log = "logs/" + ch.spec->name + ".out";
+          const std::string what = ch.spec->name + " exited unexpectedly (" + st->describe() + "); see " + log;
           ch.proc.reset();
           if (ch.spec->restart == "on-failure" && !lockstep_ && ch.restarts < 5) {
             ++ch.restarts;
@@ -235,6 +237,7 @@ void Launcher::watch_children() {
             // The clock master ends a lockstep run when asked to; nothing failed.
           } else {
             failed.push_back(what);
+            if (failed_log_.empty()) failed_log_ = log;
           }
         }
       }
@@ -592,7 +595,21 @@ int Launcher::run() {
       ch.proc.reset();
     }
   }
+  if (!failed_log_.empty()) print_log_tail(failed_log_);
   return finish();
+}
+
+void Launcher::print_log_tail(const std::string& log) const {
+  // Test runs and CI keep only what the launcher prints, so the cause of an abort is shown here.
+  constexpr std::size_t kLines = 20;
+  std::ifstream in(out_ + "/" + log);
+  std::vector<std::string> tail;
+  for (std::string line; std::getline(in, line);) {
+    tail.push_back(std::move(line));
+    if (tail.size() > kLines) tail.erase(tail.begin());
+  }
+  std::cerr << "launch: the last " << tail.size() << " lines of " << log << ":\n";
+  for (const auto& line : tail) std::cerr << "  | " << line << "\n";
 }
 
 int Launcher::finish() {
