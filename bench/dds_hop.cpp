@@ -52,7 +52,7 @@ struct Args {
   int samples = 2000;
   int warmup = 100;
   double rate_hz = 512.0;
-  int domain = 170;
+  int domain = 80;
   std::string label = "default";
   std::string out;
 };

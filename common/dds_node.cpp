@@ -4,7 +4,10 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include "common/domain_ports.hpp"
 #include "common/paths.hpp"
+
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -81,6 +84,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   if (options_.domain_id < 0 || options_.domain_id > 232) {
     throw DdsError("domain id " + std::to_string(options_.domain_id) + " is out of range; allowed: [0, 232]");
   }
+  if (const std::string w = domain_port_warning(options_.domain_id); !w.empty()) spdlog::warn("{}", w);
   if (options_.qos_file.empty()) options_.qos_file = default_qos_file();
   load_profiles(options_.qos_file);
   auto* factory = dds::DomainParticipantFactory::get_instance();

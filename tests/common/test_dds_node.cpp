@@ -25,8 +25,8 @@ bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
 }
 
 TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
-  Node a(NodeOptions{"a", 201, ""});
-  Node b(NodeOptions{"b", 201, ""});
+  Node a(NodeOptions{"a", 21, ""});
+  Node b(NodeOptions{"b", 21, ""});
   // Reliable, so a loaded machine cannot drop one of the five (sensor is best effort).
   auto pub = a.publisher<msg::ImuSample>(topics::kImu, "service");
   auto sub = b.subscriber<msg::ImuSample>(topics::kImu, "service");
@@ -46,8 +46,8 @@ TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
 }
 
 TEST(DdsNode, SourcedCallbackGetsTheWritersWriteTime) {
-  Node a(NodeOptions{"a", 201, ""});
-  Node b(NodeOptions{"b", 201, ""});
+  Node a(NodeOptions{"a", 21, ""});
+  Node b(NodeOptions{"b", 21, ""});
   auto pub = a.publisher<msg::Health>("y/health", "service");
   auto sub = b.subscriber<msg::Health>("y/health", "service");
   std::mutex m;
@@ -69,7 +69,7 @@ TEST(DdsNode, SourcedCallbackGetsTheWritersWriteTime) {
 }
 
 TEST(DdsNode, QueueOverflowIsCounted) {
-  Node a(NodeOptions{"a", 202, ""});
+  Node a(NodeOptions{"a", 22, ""});
   auto pub = a.publisher<msg::Health>("x/health", "service");
   auto sub = a.subscriber<msg::Health>("x/health", "service", 2);
   ASSERT_TRUE(wait_for([&] { return sub->matched_publishers() == 1 && pub->matched_subscribers() == 1; }));
@@ -83,7 +83,7 @@ TEST(DdsNode, QueueOverflowIsCounted) {
 }
 
 TEST(DdsNode, BadProfileAndDomainAreClearErrors) {
-  Node a(NodeOptions{"a", 203, ""});
+  Node a(NodeOptions{"a", 23, ""});
   try {
     a.publisher<msg::ImuSample>(topics::kImu, "sensr");
     FAIL();

@@ -1,6 +1,6 @@
 // Lockstep membership in one process: a participant announced mid-run is admitted at the next
 // tick, sees exactly the samples published from its first tick on, and leaves after the tick it
-// acknowledged; the others never miss a sample. Domain 204 (tests/README.md).
+// acknowledged; the others never miss a sample. Domain 24 (tests/README.md).
 #include "common/lockstep.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@ namespace {
 
 using namespace swiftlet;
 
-constexpr int kDomain = 204;
+constexpr int kDomain = 24;
 constexpr std::int64_t kTickNs = 1'000'000;  // master loop at 1 kHz
 constexpr std::uint64_t kJoinAt = 20, kLeaveAt = 60, kEndAt = 100;  // ticks
 

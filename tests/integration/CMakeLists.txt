@@ -5,14 +5,14 @@ add_dependencies(test_processes swiftlet_plant swiftlet_attitude_node swiftlet_m
 
 # Plant + INDI attitude loop in real time: hover 5 s under 2 deg error, then a 20 deg pitch step.
 add_test(NAME integration.plant_attitude.hover_pitch_step
-  COMMAND swiftlet_cli demo --steps --check --domain 230
+  COMMAND swiftlet_cli demo --steps --check --domain 73
     --sequence ${CMAKE_CURRENT_SOURCE_DIR}/hover_pitch.yaml
     --out ${CMAKE_BINARY_DIR}/test-runs/hover_pitch_step)
 set_tests_properties(integration.plant_attitude.hover_pitch_step PROPERTIES LABELS integration TIMEOUT 120)
 
 # Plant, mocap, estimator and attitude in real time: hover 5 s on the estimator, 120 Hz and 10 Hz mocap.
-set(domain_120 231)
-set(domain_10 232)
+set(domain_120 74)
+set(domain_10 75)
 foreach(rate 120 10)
   add_test(NAME integration.estimator.hover_${rate}hz
     COMMAND swiftlet_cli demo --steps --check --estimator --mocap-rate ${rate} --domain ${domain_${rate}}
@@ -22,9 +22,9 @@ foreach(rate 120 10)
 endforeach()
 
 # Scenarios in lockstep with their expect: blocks: the seed's six motion primitives with every
-# controller (domains 101-118), the rectangle with bang-bang and PID (119-120).
+# controller (domains 31-48), the rectangle with bang-bang and PID (49-50).
 set(primitive_runs)
-set(domain 100)
+set(domain 30)
 foreach(primitive forward backward sideways forward-sideways forward-up forward-down)
   foreach(controller bangbang bangbang-comp pid)
     math(EXPR domain "${domain} + 1")
@@ -62,46 +62,46 @@ add_test(NAME scenario.rectangle.seed_ordering
     --expect "bangbang.lap_time_s < pid.lap_time_s")
 set_tests_properties(scenario.rectangle.seed_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED rectangle_runs)
 
-# Determinism: two lockstep runs, same scenario and seed, byte-identical CSV exports (domains 121-122).
+# Determinism: two lockstep runs, same scenario and seed, byte-identical CSV exports (domains 51-52).
 add_test(NAME scenario.determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
-    ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-sideways.yaml ${CMAKE_BINARY_DIR}/test-runs/determinism 121 122)
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-sideways.yaml ${CMAKE_BINARY_DIR}/test-runs/determinism 51 52)
 set_tests_properties(scenario.determinism PROPERTIES LABELS scenario TIMEOUT 300)
 
-# Real time: a short scenario completes (domain 123).
+# Real time: a short scenario completes (domain 53).
 add_test(NAME scenario.realtime_smoke
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet --controller pid
-    --domain 123 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
+    --domain 53 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
 # Real-time flights run alone: beside two lockstep launches (scenario.determinism) on the 2-core
 # CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
 set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Real time, event-driven: the estimator publishes on mocap, attitude re-solves for setpoints
 # from new mocap samples, bodies run inline on the listener threads; the flight still meets the
-# scenario's expectations (domain 142).
+# scenario's expectations (domain 72).
 add_test(NAME scenario.realtime_event
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet
     --set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event
-    --domain 142 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_event)
+    --domain 72 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_event)
 set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
-# Ctrl-C and a crashing component leave no process behind (domains 124-125).
+# Ctrl-C and a crashing component leave no process behind (domains 54-55).
 swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
 target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_launch swiftlet_cli)
 
 # The topic tools: YAML printer and profile inference, then list/hz/delay/echo on a real
-# launch (domains 126-129).
+# launch (domains 56-59).
 swiftlet_gtest(test_topic_tools SOURCES test_topic_tools.cpp LIBS swiftlet_topic)
 target_compile_definitions(test_topic_tools PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_topic_tools swiftlet_cli)
 
-# Failsafes with expectations on what the vehicle does (domains 133-135): a mocap outage that
+# Failsafes with expectations on what the vehicle does (domains 63-65): a mocap outage that
 # ends in a landing, one that ends in time to resume, and guidance killed in flight (real time);
-# and the rectangle with mocap rate, latency and dropout changed in flight (136).
-set(domain 132)
+# and the rectangle with mocap rate, latency and dropout changed in flight (66).
+set(domain 62)
 foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints rectangle-mocap-degrades)
   math(EXPR domain "${domain} + 1")
   add_test(NAME scenario.${failsafe}
@@ -110,29 +110,29 @@ foreach(failsafe failsafe-outage-land failsafe-outage-resume failsafe-setpoints 
   set_tests_properties(scenario.${failsafe} PROPERTIES LABELS scenario TIMEOUT 300)
 endforeach()
 
-# Hot standby in lockstep (domains 137-139): the primary guidance is killed mid-leg, the PID
+# Hot standby in lockstep (domains 67-69): the primary guidance is killed mid-leg, the PID
 # standby takes over, the primary restarts and takes ownership back; expectations on the
 # handovers are in the scenario. The same run twice must export byte-identical CSVs, so leaving
 # and joining happen at the same ticks every run.
 add_test(NAME scenario.failover
-  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml --quiet --domain 137
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml --quiet --domain 67
     --out ${CMAKE_BINARY_DIR}/test-runs/failover)
 set_tests_properties(scenario.failover PROPERTIES LABELS scenario TIMEOUT 300)
 add_test(NAME scenario.failover.determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
-    ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-determinism 138 139)
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-determinism 68 69)
 set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TIMEOUT 300)
 
-# `swiftlet ctl` on a running real-time launch (domain 140).
+# `swiftlet ctl` on a running real-time launch (domain 70).
 add_test(NAME scenario.ctl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
-    ${CMAKE_BINARY_DIR}/test-runs/ctl 140)
+    ${CMAKE_BINARY_DIR}/test-runs/ctl 70)
 set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
-# Hot-standby estimator in lockstep (domain 141): the primary estimator is killed mid-leg and the
+# Hot-standby estimator in lockstep (domain 71): the primary estimator is killed mid-leg and the
 # standby's estimate is followed; the flight completes.
 add_test(NAME scenario.estimator-failover
-  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/estimator-failover.yaml --quiet --domain 141
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/estimator-failover.yaml --quiet --domain 71
     --out ${CMAKE_BINARY_DIR}/test-runs/estimator-failover)
 set_tests_properties(scenario.estimator-failover PROPERTIES LABELS scenario TIMEOUT 300)
 set_tests_properties(scenario.failsafe-setpoints PROPERTIES RUN_SERIAL TRUE)  # real time, see realtime_smoke

@@ -94,13 +94,13 @@ LaunchRun start_rectangle(int domain, const std::string& tag) {
 }
 
 TEST(Launch, CtrlCStopsEveryProcessAndSaysSo) {
-  LaunchRun r = start_rectangle(124, "sigint");
+  LaunchRun r = start_rectangle(54, "sigint");
   ASSERT_FALSE(r.launcher->poll()) << "the launcher ended before Ctrl-C";
   ::kill(r.launcher->pid(), SIGINT);
   ASSERT_TRUE(wait_for([&] { return r.launcher->poll().has_value(); }, 30s));
   const ExitStatus s = *r.launcher->poll();
   EXPECT_TRUE(s.exited && s.code == 1) << s.describe();
-  EXPECT_TRUE(wait_for([] { return processes_on_domain(124).empty(); }, 5s)) << "processes left behind";
+  EXPECT_TRUE(wait_for([] { return processes_on_domain(54).empty(); }, 5s)) << "processes left behind";
   const auto m = read_metrics(r.out);
   ASSERT_TRUE(m.is_object()) << "no metrics.json in " << r.out;
   EXPECT_EQ(m["outcome"], "interrupted");
@@ -110,14 +110,14 @@ TEST(Launch, CtrlCStopsEveryProcessAndSaysSo) {
 }
 
 TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
-  LaunchRun r = start_rectangle(125, "crash");
-  const pid_t guidance = find_component(125, "swiftlet_guidance");
+  LaunchRun r = start_rectangle(55, "crash");
+  const pid_t guidance = find_component(55, "swiftlet_guidance");
   ASSERT_GT(guidance, 0);
   ::kill(guidance, SIGSEGV);  // what a crash looks like from outside
   ASSERT_TRUE(wait_for([&] { return r.launcher->poll().has_value(); }, 30s));
   const ExitStatus s = *r.launcher->poll();
   EXPECT_TRUE(s.exited && s.code == 1) << s.describe();
-  EXPECT_TRUE(wait_for([] { return processes_on_domain(125).empty(); }, 5s)) << "processes left behind";
+  EXPECT_TRUE(wait_for([] { return processes_on_domain(55).empty(); }, 5s)) << "processes left behind";
   const auto m = read_metrics(r.out);
   ASSERT_TRUE(m.is_object());
   EXPECT_EQ(m["outcome"], "aborted");

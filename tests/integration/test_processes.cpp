@@ -72,7 +72,7 @@ class BadParameters : public ::testing::TestWithParam<BadParam> {};
 
 TEST_P(BadParameters, ExitCode2WithMessageNamingKeyValueAndAllowed) {
   const BadParam& c = GetParam();
-  const Finished r = run_to_end({bin(c.program), "--domain", "220", "--set", c.assignment}, c.name);
+  const Finished r = run_to_end({bin(c.program), "--domain", "25", "--set", c.assignment}, c.name);
   EXPECT_TRUE(r.status.exited) << r.status.describe();
   EXPECT_EQ(r.status.code, 2) << r.output;
   for (const auto& part : c.expected) EXPECT_NE(r.output.find(part), std::string::npos) << part << " not in: " << r.output;
@@ -97,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Processes, BadParameterFileNamesTheFile) {
   const std::string file = temp_file("bad_vehicle.yaml");
   std::ofstream(file) << "mass_kg: 0.452\nmas_kg: 1\n";
-  const Finished r = run_to_end({bin("swiftlet_plant"), "--domain", "220", "--set", "vehicle_file=" + file}, "bad_file");
+  const Finished r = run_to_end({bin("swiftlet_plant"), "--domain", "25", "--set", "vehicle_file=" + file}, "bad_file");
   EXPECT_EQ(r.status.code, 2) << r.output;
   EXPECT_NE(r.output.find(file + ": unknown key 'mas_kg'"), std::string::npos) << r.output;
 }
@@ -109,7 +109,7 @@ TEST(Processes, UnknownFlagIsAUsageError) {
 
 TEST(Processes, UnknownTransportIsNamedWithTheAllowedOnes) {
   const std::string out = temp_file("bad_transport.out");
-  ChildProcess p({bin("swiftlet_plant"), "--domain", "220"},
+  ChildProcess p({bin("swiftlet_plant"), "--domain", "25"},
                  {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}, {"SWIFTLET_TRANSPORT", "tcp"}}, out);
   ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
   EXPECT_EQ(p.poll()->code, 1) << read_file(out);
@@ -119,7 +119,7 @@ TEST(Processes, UnknownTransportIsNamedWithTheAllowedOnes) {
 
 TEST(Processes, BadCpuListIsAUsageErrorNamingWhatIsAllowed) {
   for (const std::string list : {"99999", "1-0", "a", ""}) {
-    const Finished r = run_to_end({bin("swiftlet_attitude"), "--domain", "220", "--cpus", list}, "bad_cpus");
+    const Finished r = run_to_end({bin("swiftlet_attitude"), "--domain", "25", "--cpus", list}, "bad_cpus");
     EXPECT_EQ(r.status.code, 2) << list << ": " << r.output;
     EXPECT_NE(r.output.find("--cpus"), std::string::npos) << r.output;
     if (!list.empty()) {
@@ -131,7 +131,7 @@ TEST(Processes, BadCpuListIsAUsageErrorNamingWhatIsAllowed) {
 // Scheduling is applied before DDS starts its threads, so every thread of the process has it.
 TEST(Processes, RtPriorityAndCpusApplyToEveryThread) {
   const std::string out = temp_file("sched.out");
-  ChildProcess p({bin("swiftlet_mocap"), "--domain", "225", "--cpus", "0", "--rt-priority", "1"},
+  ChildProcess p({bin("swiftlet_mocap"), "--domain", "30", "--cpus", "0", "--rt-priority", "1"},
                  {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, out);
   namespace fs = std::filesystem;
   const fs::path tasks = fs::path("/proc") / std::to_string(p.pid()) / "task";
@@ -151,9 +151,9 @@ TEST(Processes, RtPriorityAndCpusApplyToEveryThread) {
 }
 
 TEST(Processes, PlantPublishesHealthAndStopsCleanlyOnSigterm) {
-  ChildProcess plant({bin("swiftlet_plant"), "--domain", "221", "--health-rate", "10"},
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "26", "--health-rate", "10"},
                      {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("plant.out"));
-  Node node(NodeOptions{"test", 221, ""});
+  Node node(NodeOptions{"test", 26, ""});
   auto health = node.subscriber<msg::Health>("plant/health", "health");
   auto truth = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
   ASSERT_TRUE(wait_for([&] { return health->received() >= 3 && truth->received() > 100; }, 20s));
@@ -176,9 +176,9 @@ TEST(Processes, PlantPublishesHealthAndStopsCleanlyOnSigterm) {
 }
 
 TEST(Processes, PlantDropsAndCountsBadMotorCommands) {
-  ChildProcess plant({bin("swiftlet_plant"), "--domain", "222", "--health-rate", "10"},
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "27", "--health-rate", "10"},
                      {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("plant_bad.out"));
-  Node node(NodeOptions{"test", 222, ""});
+  Node node(NodeOptions{"test", 27, ""});
   auto health = node.subscriber<msg::Health>("plant/health", "health");
   auto cmd = node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
   ASSERT_TRUE(wait_for([&] { return cmd->matched_subscribers() > 0 && health->received() > 0; }, 20s));
@@ -204,12 +204,12 @@ TEST(Processes, PlantDropsAndCountsBadMotorCommands) {
 }
 
 TEST(Processes, AttitudeDropsBadSetpointsAndFailsSafeWhenTheyStop) {
-  ChildProcess plant({bin("swiftlet_plant"), "--domain", "223"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
+  ChildProcess plant({bin("swiftlet_plant"), "--domain", "28"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
                      temp_file("plant_fs.out"));
-  ChildProcess attitude({bin("swiftlet_attitude"), "--domain", "223", "--health-rate", "10", "--set",
+  ChildProcess attitude({bin("swiftlet_attitude"), "--domain", "28", "--health-rate", "10", "--set",
                          "attitude_source=truth"},
                         {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}}, temp_file("attitude_fs.out"));
-  Node node(NodeOptions{"test", 223, ""});
+  Node node(NodeOptions{"test", 28, ""});
   auto health = node.subscriber<msg::Health>("attitude/health", "health");
   auto motors = node.subscriber<msg::MotorCommand>(topics::kMotorCommand, "command");
   auto sp_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
@@ -252,12 +252,12 @@ TEST(Processes, AttitudeDropsBadSetpointsAndFailsSafeWhenTheyStop) {
 }
 
 TEST(Processes, ParamSetIsValidatedAsAtStartUpAndGetReadsIt) {
-  ChildProcess mocap({bin("swiftlet_mocap"), "--domain", "224"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
+  ChildProcess mocap({bin("swiftlet_mocap"), "--domain", "29"}, {{"SWIFTLET_LOG_DIR", ::testing::TempDir()}},
                      temp_file("mocap_param.out"));
   const std::string cli = std::string(SWIFTLET_BIN_DIR) + "/swiftlet";
   auto param = [&](std::vector<std::string> args, const std::string& tag) {
     args.insert(args.begin(), {cli, "param"});
-    args.insert(args.end(), {"--domain", "224", "--timeout", "20"});
+    args.insert(args.end(), {"--domain", "29", "--timeout", "20"});
     return run_to_end(args, tag);
   };
   Finished r = param({"get", "mocap.mocap.rate_hz"}, "param_get_1");

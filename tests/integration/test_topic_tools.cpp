@@ -1,5 +1,5 @@
 // `swiftlet topic list|hz|delay|echo`: the YAML printer and the profile inference on their own,
-// then each verb against a real launch of the rectangle in real time (domains 126-129).
+// then each verb against a real launch of the rectangle in real time (domains 56-59).
 #include "common/process.hpp"
 #include "tools/topic/echo_yaml.hpp"
 #include "tools/topic/monitor.hpp"
@@ -261,13 +261,13 @@ ToolRun run_tool(const std::vector<std::string>& args, const std::string& tag,
 }
 
 TEST(TopicTools, BadTopicOrArgumentIsExitCode2WithTheAllowedValues) {
-  const auto unknown = run_tool({"topic", "hz", "sim/thruth", "--domain", "127"}, "unknown");
+  const auto unknown = run_tool({"topic", "hz", "sim/thruth", "--domain", "57"}, "unknown");
   EXPECT_TRUE(unknown.status.exited && unknown.status.code == 2) << unknown.status.describe();
   EXPECT_NE(unknown.output.find("unknown topic 'sim/thruth'"), std::string::npos) << unknown.output;
   EXPECT_NE(unknown.output.find("sim/truth, sensors/imu"), std::string::npos) << unknown.output;
   EXPECT_NE(unknown.output.find("NAME/health"), std::string::npos) << unknown.output;
 
-  const auto window = run_tool({"topic", "delay", "sim/truth", "--window", "0", "--domain", "127"}, "window");
+  const auto window = run_tool({"topic", "delay", "sim/truth", "--window", "0", "--domain", "57"}, "window");
   EXPECT_TRUE(window.status.exited && window.status.code == 2) << window.status.describe();
   EXPECT_NE(window.output.find("--window"), std::string::npos) << window.output;
 
@@ -277,7 +277,7 @@ TEST(TopicTools, BadTopicOrArgumentIsExitCode2WithTheAllowedValues) {
 }
 
 TEST(TopicTools, NothingPublishedSaysSo) {
-  const auto r = run_tool({"topic", "hz", "plant/health", "--count", "1", "--domain", "127"}, "empty");
+  const auto r = run_tool({"topic", "hz", "plant/health", "--count", "1", "--domain", "57"}, "empty");
   EXPECT_TRUE(r.status.exited && r.status.code == 0) << r.status.describe() << r.output;
   EXPECT_NE(r.output.find("plant/health: no samples in the last 1 s"), std::string::npos) << r.output;
 }
@@ -301,7 +301,7 @@ std::size_t processes_on_domain(int domain, pid_t except) {
 }
 
 TEST(TopicTools, EveryVerbOnARunningLaunch) {
-  constexpr int kDomain = 126;
+  constexpr int kDomain = 56;
   const std::string d = std::to_string(kDomain);
   const std::string run = (fs::path(::testing::TempDir()) / "swiftlet_topic_launch").string();
   fs::remove_all(run);

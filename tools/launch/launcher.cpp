@@ -1,6 +1,7 @@
 #include "tools/launch/launcher.hpp"
 
 #include "common/dds_node.hpp"
+#include "common/domain_ports.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/lockstep.hpp"
 #include "common/params.hpp"
@@ -491,7 +492,14 @@ int Launcher::run() {
     s_.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never", s_.transport});
   }
   plan_ = guidance::load_flightplan(resolve_deploy_path(s_.flightplan));
-  domain_ = o_.domain >= 0 ? o_.domain : domain_from_env(1 + static_cast<int>(getpid() % 230));
+  if (o_.domain >= 0) {
+    domain_ = o_.domain;
+  } else {
+    // Launches started side by side get different domains, all clear of the ephemeral ports.
+    const auto eph = ephemeral_ports();
+    const int clear = eph ? highest_clear_domain(*eph) : 232;
+    domain_ = domain_from_env(clear >= 1 ? 1 + static_cast<int>(getpid() % clear) : 0);
+  }
   out_ = o_.out_dir.empty() ? deploy_dir() + "/../runs/" + s_.name + "-" + s_.controller + "-" + timestamp() : o_.out_dir;
   out_ = fs::absolute(out_).lexically_normal().string();
   logs_ = out_ + "/logs";
