@@ -21,26 +21,38 @@ namespace msg = ::swiftlet::msg;
 template <class T>
 struct TypeSupportOf;
 
-#define SWIFTLET_TYPE_SUPPORT(T)       \
-  template <>                          \
-  struct TypeSupportOf<msg::T> {       \
-    using type = msg::T##PubSubType;   \
+/// fastddsgen 2.x calls a struct with an enum member unbounded, although an enum has a fixed size
+/// on the wire and the generated maximum serialized size is exact. Fast DDS then delivers the
+/// type through a transport instead of data sharing, and between processes of one host that was
+/// UDP loopback (guidance/status at 512 Hz: a sendto per reader and sample). These types are
+/// bounded: every string and sequence in them has a bound.
+template <class Generated>
+struct EnumBoundedPubSubType : Generated {
+  bool is_bounded() const override { return true; }
+};
+
+#define SWIFTLET_TYPE_SUPPORT_AS(T, Support)                  \
+  template <>                                                 \
+  struct TypeSupportOf<msg::T> {                              \
+    using type = Support;                                     \
     static constexpr const char* name = "swiftlet::msg::" #T; \
   };
+#define SWIFTLET_TYPE_SUPPORT(T) SWIFTLET_TYPE_SUPPORT_AS(T, msg::T##PubSubType)
 SWIFTLET_TYPE_SUPPORT(GroundTruth)
 SWIFTLET_TYPE_SUPPORT(ImuSample)
 SWIFTLET_TYPE_SUPPORT(MocapPose)
 SWIFTLET_TYPE_SUPPORT(StateEstimate)
 SWIFTLET_TYPE_SUPPORT(AttitudeSetpoint)
-SWIFTLET_TYPE_SUPPORT(GuidanceStatus)
+SWIFTLET_TYPE_SUPPORT_AS(GuidanceStatus, EnumBoundedPubSubType<msg::GuidanceStatusPubSubType>)
 SWIFTLET_TYPE_SUPPORT(MotorCommand)
 SWIFTLET_TYPE_SUPPORT(Flightplan)
-SWIFTLET_TYPE_SUPPORT(Health)
+SWIFTLET_TYPE_SUPPORT_AS(Health, EnumBoundedPubSubType<msg::HealthPubSubType>)
 SWIFTLET_TYPE_SUPPORT(Clock)
 SWIFTLET_TYPE_SUPPORT(StepDone)
 SWIFTLET_TYPE_SUPPORT(ParamRequest)
 SWIFTLET_TYPE_SUPPORT(ParamReply)
 #undef SWIFTLET_TYPE_SUPPORT
+#undef SWIFTLET_TYPE_SUPPORT_AS
 
 /// The topic names of ARCHITECTURE.md, in one place.
 namespace topics {

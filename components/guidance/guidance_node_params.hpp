@@ -25,7 +25,7 @@ struct GuidanceNodeParams {
   std::string trigger = "periodic";       // "periodic" (poll at rate_hz) or "event" (on each estimator/state)
   std::string flightplan_file;            // flightplan flown from the start; empty: wait for mission/flightplan
   double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
-  int vehicle_id = 0;                     // key of the AttitudeSetpoint instance
+  int vehicle_id = 0;                     // AttitudeSetpoint.vehicle_id: the vehicle the setpoints are for
   int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
   double ownership_lease_s = 0.02;        // s, an estimator silent this long loses estimator/state
   double peer_wait_s = 0.0;               // s, how long a starting guidance listens for a peer's progress (hot standby)
@@ -40,7 +40,7 @@ struct GuidanceNodeParams {
              "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
     v.text("flightplan_file", flightplan_file, "flightplan YAML flown from the start; empty: wait for the topic");
     v.number("state_timeout_s", state_timeout_s, 0.005, 5.0, "s, no setpoint is published from an older estimate");
-    v.number("vehicle_id", vehicle_id, 0, 1 << 30, "key of the setpoint instance");
+    v.number("vehicle_id", vehicle_id, 0, 1 << 30, "vehicle the setpoints are for (AttitudeSetpoint.vehicle_id)");
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,
              "exclusive-ownership strength of guidance/attitude_setpoint (primary 20, standby 10)");
     v.number("ownership_lease_s", ownership_lease_s, 0.001, 5.0,
