@@ -60,7 +60,7 @@ class GuidanceNode {
     state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
-    status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
+    status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "status");
     if (p.peer_wait_s > 0.0) peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
     if (p.trigger == "event") {
       // Each estimate is acted on once (tick() checks its seq), so a run per estimate is the rate.

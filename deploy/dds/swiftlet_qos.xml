@@ -36,6 +36,17 @@
       </qos>
     </data_reader>
 
+    <!-- status: the sensor writer profile for guidance/status, which a standby guidance writes
+         too; its readers use sensor. Only its lockstep variant differs (see there). -->
+    <data_writer profile_name="status">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+    </data_writer>
+
     <!-- estimate: sensor data with an owner: a hot-standby estimator publishes too and readers
          follow the strongest live writer (exclusive ownership). -->
     <data_writer profile_name="estimate">
@@ -146,9 +157,18 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
     </data_reader>
+    <!-- The topics a hot standby writes too (estimate, command, status) travel by a transport
+         in lockstep, not by data sharing: a reader takes data-sharing samples writer by writer,
+         so a sample one writer published at tick T could be taken before another writer's
+         sample of tick T-1, and the per-topic counts then released the wrong one (the two
+         failover runs differed from 0.39 s on). A socket keeps the order of publication. -->
     <data_writer profile_name="estimate_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
-      <qos><reliability><kind>RELIABLE</kind></reliability><durability><kind>TRANSIENT_LOCAL</kind></durability></qos>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
     </data_writer>
     <data_reader profile_name="estimate_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
@@ -159,6 +179,15 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_writer profile_name="status_lockstep">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="command_lockstep">
