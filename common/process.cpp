@@ -1,6 +1,7 @@
 #include "common/process.hpp"
 
 #include <fcntl.h>
+#include <linux/close_range.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -61,6 +62,10 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, const std::map<std::st
         close(fd);
       }
     }
+    // The parent's descriptors (a launcher's DDS sockets and shared-memory segments among them)
+    // do not belong to the child: inherited, they kept the parent's ports bound in every child.
+    // The exec-failure pipe is close-on-exec already.
+    close_range(3, ~0U, CLOSE_RANGE_CLOEXEC);
     execv(args[0], args.data());
     const int err = errno;
     [[maybe_unused]] auto n = write(fds[1], &err, sizeof err);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -109,10 +110,24 @@ TEST(Launch, CtrlCStopsEveryProcessAndSaysSo) {
   EXPECT_TRUE(fs::exists(r.out + "/recording.sqlite"));
 }
 
+std::set<std::string> sockets_of(pid_t pid) {
+  std::set<std::string> out;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+    std::error_code ec;
+    const std::string target = fs::read_symlink(fd.path(), ec).string();
+    if (!ec && target.rfind("socket:", 0) == 0) out.insert(target);
+  }
+  return out;
+}
+
 TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
   LaunchRun r = start_rectangle(55, "crash");
   const pid_t guidance = find_component(55, "swiftlet_guidance");
   ASSERT_GT(guidance, 0);
+  // A component holds its own sockets only, none of the launcher's DDS sockets.
+  const auto launcher_sockets = sockets_of(r.launcher->pid());
+  EXPECT_FALSE(launcher_sockets.empty());
+  for (const auto& s : sockets_of(guidance)) EXPECT_EQ(launcher_sockets.count(s), 0u) << s << " is the launcher's";
   ::kill(guidance, SIGSEGV);  // what a crash looks like from outside
   ASSERT_TRUE(wait_for([&] { return r.launcher->poll().has_value(); }, 30s));
   const ExitStatus s = *r.launcher->poll();
