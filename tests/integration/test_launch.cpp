@@ -1,6 +1,8 @@
 // The launcher as a user runs it: Ctrl-C and a crashing component both end the run with every
 // process gone and a run directory that says what happened.
+#include "common/dds_node.hpp"
 #include "common/process.hpp"
+#include "common/shm_segments.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -138,6 +140,10 @@ TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
   EXPECT_EQ(m["outcome"], "aborted");
   const std::string detail = m["outcome_detail"];
   EXPECT_NE(detail.find("guidance exited unexpectedly (signal 11"), std::string::npos) << detail;
+  // The launcher removed what the crashed process left in /dev/shm (any participant id it had).
+  std::size_t left = 0;
+  for (int id = 0; id <= kMaxParticipantId; ++id) left += remove_data_sharing_segments(guidance, id);
+  EXPECT_EQ(left, 0u) << "data-sharing segments of the crashed guidance were left in /dev/shm";
   // What the launcher printed shows the end of the crashed component's log.
   std::ifstream printed(r.out + ".log");
   const std::string text((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());

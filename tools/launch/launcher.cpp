@@ -7,6 +7,7 @@
 #include "common/params.hpp"
 #include "common/paths.hpp"
 #include "common/process.hpp"
+#include "common/shm_segments.hpp"
 #include "common/signals.hpp"
 #include "common/time.hpp"
 #include "components/guidance/flightplan_file.hpp"
@@ -63,6 +64,7 @@ struct Child {
   std::unique_ptr<ChildProcess> proc;
   bool stopping = false;      // the launcher ended it on purpose
   int restarts = 0;
+  int participant_id = -1;    // SWIFTLET_PARTICIPANT_ID of the running process; -1: probed
 };
 
 class Launcher {
@@ -84,6 +86,8 @@ class Launcher {
   void take_ctl_requests();
   std::string ctl(const std::string& command, const std::string& args, bool& ok);
   void print_log_tail(const std::string& log) const;
+  /// After ch's process ended: a killed or crashed one left its data-sharing segments behind.
+  void remove_segments_of(const Child& ch, const ExitStatus& st);
   int finish();
 
   Scenario s_;
@@ -188,7 +192,9 @@ void Launcher::start(const ComponentSpec& c) {
   // killed process keep its shared-memory port open until its lease expires, and a new process
   // on that port was seen not to hear from them. Past the last id, Fast DDS probes for one.
   std::map<std::string, std::string> env;
-  if (next_participant_id_ <= kMaxParticipantId) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(next_participant_id_++);
+  int participant_id = -1;
+  if (next_participant_id_ <= kMaxParticipantId) participant_id = next_participant_id_++;
+  if (participant_id >= 0) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(participant_id);
   env["SWIFTLET_TRANSPORT"] = c.transport;
   auto proc = std::make_unique<ChildProcess>(argv_for(c), env,
                                              logs_ + "/" + c.name + ".out");
@@ -197,10 +203,11 @@ void Launcher::start(const ComponentSpec& c) {
     if (ch.spec == &c) {
       ch.proc = std::move(proc);
       ch.stopping = false;
+      ch.participant_id = participant_id;
       return;
     }
   }
-  children_.push_back(Child{&c, std::move(proc), false, 0});
+  children_.push_back(Child{&c, std::move(proc), false, 0, participant_id});
 }
 
 void Launcher::end(const std::string& outcome, const std::string& detail) {
@@ -229,6 +236,7 @@ void Launcher::watch_children() {
         if (auto st = ch.proc->poll()) {
           const std::string log = "logs/" + ch.spec->name + ".out";
           const std::string what = ch.spec->name + " exited unexpectedly (" + st->describe() + "); see " + log;
+          remove_segments_of(ch, *st);
           ch.proc.reset();
           if (ch.spec->restart == "on-failure" && !lockstep_ && ch.restarts < 5) {
             ++ch.restarts;
@@ -291,8 +299,9 @@ void Launcher::apply_fault(const Fault& f) {
       ch.stopping = true;
       if (kill) {
         ch.proc->kill_now();
+        remove_segments_of(ch, *ch.proc->poll());
       } else {
-        ch.proc->terminate();
+        remove_segments_of(ch, ch.proc->terminate());
       }
       ch.proc.reset();
     }
@@ -600,6 +609,7 @@ int Launcher::run() {
       if (!(st.exited && st.code == 0)) {
         events_.push_back({0, "component-exit", ch.spec->name + " ended with " + st.describe()});
       }
+      remove_segments_of(ch, st);
       ch.proc.reset();
     }
   }
@@ -618,6 +628,11 @@ void Launcher::print_log_tail(const std::string& log) const {
   }
   std::cerr << "launch: the last " << tail.size() << " lines of " << log << ":\n";
   for (const auto& line : tail) std::cerr << "  | " << line << "\n";
+}
+
+void Launcher::remove_segments_of(const Child& ch, const ExitStatus& st) {
+  if (st.exited || ch.participant_id < 0 || !ch.proc) return;
+  remove_data_sharing_segments(ch.proc->pid(), ch.participant_id);
 }
 
 int Launcher::finish() {
