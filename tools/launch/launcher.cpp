@@ -192,8 +192,7 @@ void Launcher::start(const ComponentSpec& c) {
   // killed process keep its shared-memory port open until its lease expires, and a new process
   // on that port was seen not to hear from them. Past the last id, Fast DDS probes for one.
   std::map<std::string, std::string> env;
-  int participant_id = -1;
-  if (next_participant_id_ <= kMaxParticipantId) participant_id = next_participant_id_++;
+  const int participant_id = next_participant_id_ <= kMaxParticipantId ? next_participant_id_++ : -1;
   if (participant_id >= 0) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(participant_id);
   env["SWIFTLET_TRANSPORT"] = c.transport;
   auto proc = std::make_unique<ChildProcess>(argv_for(c), env,
