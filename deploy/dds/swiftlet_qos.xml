@@ -161,7 +161,8 @@
          in lockstep, not by data sharing: a reader takes data-sharing samples writer by writer,
          so a sample one writer published at tick T could be taken before another writer's
          sample of tick T-1, and the per-topic counts then released the wrong one (the two
-         failover runs differed from 0.39 s on). A socket keeps the order of publication. -->
+         failover runs differed from 0.39 s on). A transport's receive queue (a shared-memory
+         port, or a socket) keeps the order of publication. -->
     <data_writer profile_name="estimate_lockstep">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
       <qos>
