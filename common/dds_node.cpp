@@ -147,7 +147,7 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
   if (!(gated_ && publisher_->get_datawriter_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK) &&
       publisher_->get_datawriter_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(options_.qos_file + ": no data_writer profile '" + profile + "' (topic '" +
-                   topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
+                   topic->get_name() + "'); allowed: sensor, status, estimate, command, state, service, health, lockstep");
   }
   if (strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*strength);
   if (udp_only()) qos.data_sharing().off();
@@ -163,7 +163,7 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
       gated_ && subscriber_->get_datareader_qos_from_profile(profile + "_lockstep", qos) == ReturnCode_t::RETCODE_OK;
   if (!variant && subscriber_->get_datareader_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw DdsError(options_.qos_file + ": no data_reader profile '" + profile + "' (topic '" +
-                   topic->get_name() + "'); allowed: sensor, command, state, health, lockstep");
+                   topic->get_name() + "'); allowed: sensor, estimate, command, state, service, health, lockstep");
   }
   // Lockstep variants keep history only so that no sample is lost to a reader that matches
   // late; the history a late joiner is meant to have is the plain profile's.

@@ -9,11 +9,7 @@ end: duration
 timeout_s: 12
 crash_speed_mps: 1.0
 arena: {min: [-6, -6, -4], max: [6, 6, 0.5]}
-# udp for every process: one that is killed then shares no memory with its peers (a Fast DDS
-# lock it held in a shared segment stays held, and its peers fail 10 s later), and all samples
-# take one kind of path (with only the killed process on udp, its sample of one tick reached the
-# recorder after the standby's shared-memory sample of the next, which the clock's per-topic
-# counts cannot tell apart).
+# udp for every process, since one is killed: why, in README.md under SWIFTLET_TRANSPORT.
 transport: udp
 components:
   plant: {}

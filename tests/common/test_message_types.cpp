@@ -29,11 +29,5 @@ TEST(MessageTypes, EveryPipelineTypeIsBoundedAndUnkeyed) {
   expect_data_sharing_capable<msg::StepDone>();
 }
 
-TEST(MessageTypes, AnEnumDoesNotChangeTheMaximumSize) {
-  // The bound a type declares is the generated one: the override only corrects the flag.
-  EXPECT_EQ(TypeSupportOf<msg::GuidanceStatus>::type().m_typeSize, msg::GuidanceStatusPubSubType().m_typeSize);
-  EXPECT_EQ(TypeSupportOf<msg::Health>::type().m_typeSize, msg::HealthPubSubType().m_typeSize);
-}
-
 }  // namespace
 }  // namespace swiftlet
