@@ -150,7 +150,7 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
                    topic->get_name() + "'); allowed: sensor, status, estimate, command, state, service, health, lockstep");
   }
   if (strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*strength);
-  if (udp_only()) qos.data_sharing().off();
+  if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
   if (!w) throw DdsError("cannot create a writer on '" + topic->get_name() + "' with profile '" + profile + "'");
   return w;
@@ -171,7 +171,7 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
   joiner_history = for_joiners && qos.history().kind == dds::KEEP_LAST_HISTORY_QOS
                        ? static_cast<std::uint64_t>(qos.history().depth)
                        : 0;
-  if (udp_only()) qos.data_sharing().off();
+  if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;
@@ -214,7 +214,7 @@ std::vector<GatedReader*> Node::readers() const {
   return readers_;
 }
 
-void Node::notify_arrival(const GatedReader* source) {
+void Node::notify_arrival(const void* source) {
   bool wake = false;
   {
     std::lock_guard lock(arrival_mutex_);
@@ -225,7 +225,7 @@ void Node::notify_arrival(const GatedReader* source) {
 }
 
 bool Node::wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout,
-                            const GatedReader* only) {
+                            const void* only) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock lock(arrival_mutex_);
   // Registered before pred() is first checked, under the mutex that notify_arrival() takes, so
@@ -237,7 +237,7 @@ bool Node::wait_for_arrival(const std::function<bool()>& pred, std::chrono::nano
   }
   struct Unregister {
     Node& n;
-    const GatedReader* only;
+    const void* only;
     ~Unregister() {
       if (!only) {
         --n.waiting_for_any_;

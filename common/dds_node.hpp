@@ -41,6 +41,11 @@ struct NodeOptions {
   int domain_id = 0;             // DDS domain, [0, 232]
   std::string qos_file;          // Fast DDS XML profiles file
   int participant_id = -1;       // RTPS participant id, unique per process on a domain; < 0: SWIFTLET_PARTICIPANT_ID, else probed
+  // false: no data sharing. For components hosted in one process, whose samples to each other go
+  // by intra-process delivery anyway: a data-sharing writer preallocates its whole history in
+  // shared memory (the lockstep StepDone writer's is about 100 MB), and faulting those pages in
+  // was a third of a composed lockstep run's CPU time.
+  bool data_sharing = true;
 };
 
 /// Highest participant id: its ports stay below 65536 on domain 232.
@@ -132,14 +137,14 @@ class Node {
   std::vector<CountedWriter*> writers() const;
 
   /// Wakes wait_for_arrival(): readers call it for every sample with themselves as source;
-  /// without a source (stop()) it wakes every wait.
-  void notify_arrival(const GatedReader* source = nullptr);
+  /// without a source (stop()) it wakes every wait. A source is any tag a waiter names as `only`.
+  void notify_arrival(const void* source = nullptr);
   /// Blocks until pred() holds or timeout; returns pred(). pred() is checked again on every
   /// arrival, or with `only` on arrivals on that reader alone (and source-less notifications):
   /// a lockstep follower waiting for the clock need not wake for each input that comes in
   /// meanwhile, and each such wake-up costs a thread switch.
   bool wait_for_arrival(const std::function<bool()>& pred, std::chrono::nanoseconds timeout,
-                        const GatedReader* only = nullptr);
+                        const void* only = nullptr);
 
  private:
   template <class T>
@@ -181,7 +186,7 @@ class Node {
   std::condition_variable arrival_cv_;
   std::uint64_t arrivals_ = 0;                          // guarded by arrival_mutex_
   int waiting_for_any_ = 0;                             // guarded by arrival_mutex_: waits without `only`
-  std::map<const GatedReader*, int> waiting_for_;       // guarded by arrival_mutex_: waits per `only` reader
+  std::map<const void*, int> waiting_for_;              // guarded by arrival_mutex_: waits per `only` source
 };
 
 /// Writes samples of T; counts what it published (the lockstep protocol reads the count).

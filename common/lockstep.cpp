@@ -1,6 +1,9 @@
 #include "common/lockstep.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <exception>
+#include <utility>
 #include <set>
 #include <thread>
 #include <stdexcept>
@@ -105,15 +108,14 @@ bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& coun
     const auto it = counts.find(r->topic());
     return it == counts.end() || r->arrived() >= it->second;
   };
-  const bool ok = node.wait_for_arrival(
-      [&] {
-        if (stop.load()) return true;
-        for (const auto* r : readers) {
-          if (!is_clock_topic(r->topic()) && !reached(r)) return false;
-        }
-        return true;
-      },
-      timeout);
+  auto all_reached = [&] {
+    for (const auto* r : readers) {
+      if (!is_clock_topic(r->topic()) && !reached(r)) return false;
+    }
+    return true;
+  };
+  // Waiting registers with the node and builds a predicate; in one process the inputs are in.
+  const bool ok = all_reached() || node.wait_for_arrival([&] { return stop.load() || all_reached(); }, timeout);
   if (stop.load()) return false;
   if (!ok) {
     for (const auto* r : readers) {
@@ -134,6 +136,18 @@ bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& coun
 LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : LockstepExecutor(node, options) {
   clock_sub_ = node.subscriber<msg::Clock>(topics::kClock, "lockstep", 1024);
   done_pub_ = node.publisher<msg::StepDone>(topics::kStepDone, "lockstep");
+  clock_sub_->on_sample([this](const msg::Clock&) {
+    std::unique_lock lock(step_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;  // spin() is stepping and takes this tick next
+    try {
+      pump(true);
+    } catch (...) {
+      // Not through Fast DDS's listener: spin() throws it on its own thread.
+      failure_ = std::current_exception();
+      left_to_spin_.store(true);
+      node_.notify_arrival(this);
+    }
+  });
   if (options.observe_acks) {
     done_sub_ = node.subscriber<msg::StepDone>(topics::kStepDone, "lockstep", 0);
     done_sub_->on_sample([this](const msg::StepDone& d) {
@@ -144,7 +158,10 @@ LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : Lockst
   }
 }
 
-LockstepFollower::~LockstepFollower() = default;
+LockstepFollower::~LockstepFollower() {
+  stop_.store(true);
+  clock_sub_.reset();  // first: its listener uses the members below
+}
 
 void LockstepFollower::end_after_tick(const std::string& participant, std::function<void()> end) {
   if (!done_sub_) throw LockstepError("lockstep: ending '" + participant + "' needs a follower that observes acks");
@@ -166,32 +183,93 @@ void LockstepFollower::say_hello() {
 }
 
 void LockstepFollower::spin() {
+  // However spin() ends, the listener steps no more once it has returned: the component whose
+  // loops it would run is destroyed next.
+  struct StopStepping {
+    LockstepFollower& f;
+    ~StopStepping() {
+      f.stop_.store(true);
+      std::lock_guard lock(f.step_mutex_);  // a step in flight on the listener ends first
+    }
+  } stop_stepping{*this};
   auto next_hello = std::chrono::steady_clock::now();
-  std::uint64_t seen = 0;
   while (!stop_.load()) {
     if (!admitted_ && std::chrono::steady_clock::now() >= next_hello) {
       say_hello();
       next_hello = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
     }
-    node_.wait_for_arrival([&] { return stop_.load() || clock_sub_->received() > seen; },
-                           std::chrono::milliseconds(admitted_ ? 200 : 20), clock_sub_.get());
-    std::vector<msg::Clock> ticks;
-    seen += clock_sub_->drain([&](const msg::Clock& c) { ticks.push_back(c); });
-    for (const auto& c : ticks) {
-      if (stop_.load()) return;
-      if (!admitted_) {
-        const auto& a = c.admitted();
-        if (std::none_of(a.begin(), a.end(), [&](const auto& n) { return n.to_string() == node_.name().substr(0, 31); })) {
-          continue;  // a tick of the run before this participant joined it
-        }
-        admitted_ = true;
-        join(c);
-      } else if (c.stamp_ns() <= last_stamp_) {
-        continue;  // the master sent this tick again for a joiner; answered already
+    // Woken by the listener only when it leaves a tick here; a tick that came while this thread
+    // was stepping is seen by the count.
+    node_.wait_for_arrival(
+        [&] { return stop_.load() || left_to_spin_.load() || clock_sub_->received() > taken_.load(); },
+        std::chrono::milliseconds(admitted_ ? 200 : 20), this);
+    std::lock_guard lock(step_mutex_);
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+    pump(false);
+  }
+}
+
+void LockstepFollower::pump(bool on_listener) {
+  if (unfinished_ && !on_listener) {
+    finish(*unfinished_);
+    unfinished_.reset();
+  }
+  taken_ += clock_sub_->drain([&](const msg::Clock& c) { pending_ticks_.push_back(c); });
+  while (!unfinished_ && !pending_ticks_.empty() && !stop_.load()) {
+    const msg::Clock& c = pending_ticks_.front();
+    if (!admitted_) {
+      const auto& a = c.admitted();
+      if (std::none_of(a.begin(), a.end(), [&](const auto& n) { return n.to_string() == node_.name().substr(0, 31); })) {
+        pending_ticks_.pop_front();  // a tick of the run before this participant joined it
+        continue;
       }
-      step(c);
+      if (on_listener) break;
+      admitted_ = true;
+      join(c);
+    } else if (c.stamp_ns() <= last_stamp_) {
+      pending_ticks_.pop_front();  // the master sent this tick again for a joiner; answered already
+      continue;
+    }
+    const auto counts = counts_of(c);
+    if (on_listener && !inputs_arrived(counts)) break;
+    if (!run(c, counts)) return;  // stopped
+    // Ending a participant waits for its ack, which may come by this very listener thread.
+    if (on_listener && !ending_.empty()) {
+      unfinished_ = c;
+    } else {
+      finish(c);
+    }
+    pending_ticks_.pop_front();
+  }
+  left_to_spin_.store(unfinished_ || !pending_ticks_.empty());
+  if (on_listener && left_to_spin_.load()) node_.notify_arrival(this);
+}
+
+std::map<std::string, std::uint64_t> LockstepFollower::counts_of(const msg::Clock& tick) const {
+  // Only the topics this node reads (the clock counts every topic of the run), compared in
+  // place: this runs for every follower and tick.
+  std::map<std::string, std::uint64_t> counts;
+  for (const auto* r : node_.readers()) {
+    if (is_clock_topic(r->topic()) || counts.count(r->topic())) continue;
+    for (const auto& c : tick.counts()) {
+      if (std::strcmp(c.topic().c_str(), r->topic().c_str()) != 0) continue;
+      std::uint64_t n = c.published();
+      const auto off = join_offsets_.find(r->topic());
+      if (off != join_offsets_.end()) n -= std::min(n, off->second);
+      counts.emplace(r->topic(), n);
+      break;
     }
   }
+  return counts;
+}
+
+bool LockstepFollower::inputs_arrived(const std::map<std::string, std::uint64_t>& counts) const {
+  for (const auto* r : node_.readers()) {
+    if (is_clock_topic(r->topic())) continue;
+    const auto it = counts.find(r->topic());
+    if (it != counts.end() && r->arrived() < it->second) return false;
+  }
+  return true;
 }
 
 void LockstepFollower::join(const msg::Clock& tick) {
@@ -220,18 +298,17 @@ void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_
   }
 }
 
-void LockstepFollower::step(const msg::Clock& tick) {
+bool LockstepFollower::run(const msg::Clock& tick, const std::map<std::string, std::uint64_t>& counts) {
   ++ticks_;
   last_stamp_ = tick.stamp_ns();
   // Samples released at this tick are received at its time.
   now_ns_.store(static_cast<std::int64_t>(tick.stamp_ns()));
-  auto counts = to_map(tick.counts());
-  for (auto& [topic, n] : counts) {
-    const auto off = join_offsets_.find(topic);
-    if (off != join_offsets_.end()) n -= std::min(n, off->second);
-  }
-  if (!release_inputs(node_, counts, options_.timeout, stop_)) return;
+  if (!release_inputs(node_, counts, options_.timeout, stop_)) return false;
   loops_.run_due(now_ns_.load());
+  return true;
+}
+
+void LockstepFollower::finish(const msg::Clock& tick) {
   msg::StepDone done;
   done.stamp_ns(tick.stamp_ns());
   done.participant(node_.name().substr(0, 31));

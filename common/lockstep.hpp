@@ -11,6 +11,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
+#include <exception>
+#include <optional>
 #include <map>
 #include <functional>
 #include <memory>
@@ -100,8 +103,18 @@ class LockstepFollower final : public LockstepExecutor {
 
  private:
   void say_hello();
+  /// Takes the ticks that arrived and steps through them in order. On the DDS listener thread
+  /// that delivered a tick (on_listener), it steps only while a tick's inputs have all arrived
+  /// already and leaves the rest to spin(): no thread switch per tick where the inputs came
+  /// first, as they always do when every participant shares one process.
+  void pump(bool on_listener);
+  std::map<std::string, std::uint64_t> counts_of(const msg::Clock& tick) const;
+  bool inputs_arrived(const std::map<std::string, std::uint64_t>& counts) const;
   void join(const msg::Clock& tick);
-  void step(const msg::Clock& tick);
+  /// Releases the tick's inputs and runs the loops due; false when stopped meanwhile.
+  bool run(const msg::Clock& tick, const std::map<std::string, std::uint64_t>& counts);
+  /// Ends the participants due to leave and acknowledges the tick.
+  void finish(const msg::Clock& tick);
   void wait_for_ack(const std::string& participant, std::uint64_t stamp_ns);
 
   std::unique_ptr<Subscriber<msg::Clock>> clock_sub_;
@@ -112,6 +125,12 @@ class LockstepFollower final : public LockstepExecutor {
   std::map<std::string, std::uint64_t> join_offsets_;  // topic -> samples published before this node joined
   std::vector<std::pair<std::string, std::function<void()>>> ending_;
   std::vector<std::string> joining_;
+  std::mutex step_mutex_;            // one pump() at a time: spin() or the clock's listener
+  std::deque<msg::Clock> pending_ticks_;    // guarded by step_mutex_: taken, not yet stepped
+  std::atomic<std::uint64_t> taken_{0};       // ticks taken from clock_sub_
+  std::atomic<bool> left_to_spin_{false};     // the listener left a tick for spin()
+  std::optional<msg::Clock> unfinished_;      // guarded by step_mutex_: run, not yet finished
+  std::exception_ptr failure_;                // guarded by step_mutex_: thrown on the listener
   bool admitted_ = false;
   bool stop_requested_ = false;
   std::uint64_t last_stamp_ = 0;

@@ -1,6 +1,7 @@
 // The guidance process: copies the newest estimate and the flightplan in, advances the mission,
 // calls the controller of the active leg and publishes the attitude setpoint and the status.
 
+#include "components/entries.hpp"
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/ownership_arbiter.hpp"
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <optional>
 
 namespace swiftlet::guidance {
@@ -61,7 +63,17 @@ class GuidanceNode {
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
     status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "status");
-    if (p.peer_wait_s > 0.0) peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
+    if (p.peer_wait_s > 0.0) {
+      // Listening to peers is start-up work. The reader stays after it (no queue, so nothing to
+      // drain): a loop may run on a DDS listener thread, where deleting a reader can deadlock.
+      listening_ = true;
+      peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor", 0);
+      peer_sub_->on_sample([this](const msg::GuidanceStatus& st) {
+        if (st.writer().to_string() == ctx_.node.name().substr(0, 31) || st.plan_id() == 0) return;
+        std::lock_guard lock(peer_mutex_);
+        if (listening_) heard_ = st;
+      });
+    }
     if (p.trigger == "event") {
       // Each estimate is acted on once (tick() checks its seq), so a run per estimate is the rate.
       const LoopTrigger wake = ctx.executor.add_triggered("guidance", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
@@ -90,10 +102,8 @@ class GuidanceNode {
 
   // The newest status of another guidance (a hot standby flying the same flightplan).
   void take_peer_status() {
-    if (!peer_sub_) return;
-    peer_sub_->drain([&](const msg::GuidanceStatus& st) {
-      if (st.writer().to_string() != ctx_.node.name().substr(0, 31) && st.plan_id() != 0) peer_ = st;
-    });
+    std::lock_guard lock(peer_mutex_);
+    if (listening_ && heard_) peer_ = heard_;
   }
 
   Controller& controller_for(const Waypoint& w) {
@@ -125,9 +135,9 @@ class GuidanceNode {
       return;
     }
     take_peer_status();
-    if (pending_ && !mission_ && peer_sub_ && !peer_ && first_estimate_ns_ < 0) first_estimate_ns_ = now_ns;
+    if (pending_ && !mission_ && listening_ && !peer_ && first_estimate_ns_ < 0) first_estimate_ns_ = now_ns;
     const bool listened =
-        !peer_sub_ || peer_ || (first_estimate_ns_ >= 0 && ns_to_s(now_ns - first_estimate_ns_) >= p_.peer_wait_s);
+        !listening_ || peer_ || (first_estimate_ns_ >= 0 && ns_to_s(now_ns - first_estimate_ns_) >= p_.peer_wait_s);
     if (pending_ && (mission_ || listened)) {
       mission_.emplace(std::move(*pending_), p_.mission, p_WB);
       pending_.reset();
@@ -142,8 +152,11 @@ class GuidanceNode {
           ctx_.node.drops().add(topics::kGuidanceStatus, "peer-progress-out-of-plan");
         }
       }
-      // Listening to peers is start-up work; the 512 Hz loop need not drain their status after.
-      peer_sub_.reset();
+      {
+        std::lock_guard lock(peer_mutex_);
+        listening_ = false;
+        heard_.reset();
+      }
       peer_.reset();
     }
     if (!mission_) {
@@ -267,6 +280,9 @@ class GuidanceNode {
   std::unique_ptr<Publisher<msg::AttitudeSetpoint>> setpoint_pub_;
   std::unique_ptr<Publisher<msg::GuidanceStatus>> status_pub_;
   std::unique_ptr<Subscriber<msg::GuidanceStatus>> peer_sub_;
+  std::mutex peer_mutex_;
+  bool listening_ = false;                     // guarded by peer_mutex_ where the callback reads it
+  std::optional<msg::GuidanceStatus> heard_;   // guarded by peer_mutex_: newest status of a peer
   std::optional<msg::GuidanceStatus> peer_;
   std::int64_t first_estimate_ns_ = -1;  // ns, first estimate with a flightplan waiting for its start
 };
@@ -274,10 +290,13 @@ class GuidanceNode {
 }  // namespace
 }  // namespace swiftlet::guidance
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int guidance_main(int argc, char** argv, Hosted* hosted) {
   return run_component<guidance::GuidanceNodeParams>(argc, argv, "guidance", "swiftlet guidance (bang-bang MPC or PID)",
                                                      [](ComponentContext& ctx, const guidance::GuidanceNodeParams& p) {
                                                        return std::make_unique<guidance::GuidanceNode>(ctx, p);
-                                                     });
+                                                     }, hosted);
 }
+
+}  // namespace swiftlet
