@@ -50,6 +50,19 @@ if(SWIFTLET_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+# A component: its node as a library with its entry point <name>_main (components/entries.hpp),
+# and an executable swiftlet_<name> that calls it. The launcher links the libraries too, so that
+# `swiftlet launch --compose` runs components on threads of one process.
+function(swiftlet_component name)
+  cmake_parse_arguments(A "" "TARGET" "SOURCES;LIBS" ${ARGN})
+  add_library(swiftlet_${name}_entry STATIC ${A_SOURCES})
+  target_link_libraries(swiftlet_${name}_entry PUBLIC ${A_LIBS} swiftlet_common PRIVATE swiftlet_warnings)
+  add_executable(${A_TARGET} ${CMAKE_SOURCE_DIR}/components/main.cpp)
+  set_target_properties(${A_TARGET} PROPERTIES OUTPUT_NAME swiftlet_${name})
+  target_compile_definitions(${A_TARGET} PRIVATE SWIFTLET_COMPONENT_ENTRY=${name}_main)
+  target_link_libraries(${A_TARGET} PRIVATE swiftlet_${name}_entry swiftlet_warnings)
+endfunction()
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(sim)

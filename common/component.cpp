@@ -65,6 +65,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--params", o.params_file, "YAML parameter file")->check(CLI::ExistingFile);
   app.add_option("--set", o.overrides, "override one parameter, key=value (repeatable, after --params)");
   app.add_option("--domain", o.domain, "DDS domain id (default: SWIFTLET_DOMAIN or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--participant-id", o.participant_id,
+                 "RTPS participant id, unique on the domain (default: SWIFTLET_PARTICIPANT_ID, else probed)")
+      ->check(CLI::Range(0, kMaxParticipantId));
   app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles (default: SWIFTLET_QOS_FILE or deploy/dds)");
   app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, critical, off");
   app.add_option("--log-dir", o.log_dir, "directory for <name>.log (default: SWIFTLET_LOG_DIR or /tmp/swiftlet/logs)");

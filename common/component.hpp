@@ -1,13 +1,14 @@
 #pragma once
-// The main() of every swiftlet process: the common command line, parameters (exit code 2 on a
-// bad one), logging, signals, the DDS node, the executor and Health. A component supplies its
-// params struct and a factory that wires topics to its algorithm.
+// The main() of every swiftlet component: the common command line, parameters (exit code 2 on
+// a bad one), logging, signals, the DDS node, the executor and Health. A component supplies its
+// params struct and a factory that wires topics to its algorithm, as its entry point
+// (components/entries.hpp), which runs as a process of its own or on a thread of a host:
 //
-//   int main(int argc, char** argv) {
-//     return swiftlet::run_component<AttitudeNodeParams>(argc, argv, "attitude", "INDI attitude loop",
-//         [](swiftlet::ComponentContext& ctx, const AttitudeNodeParams& p) {
+//   int attitude_main(int argc, char** argv, Hosted* hosted) {
+//     return run_component<AttitudeNodeParams>(argc, argv, "attitude", "INDI attitude loop",
+//         [](ComponentContext& ctx, const AttitudeNodeParams& p) {
 //           return std::make_unique<AttitudeNode>(ctx, p);
-//         });
+//         }, hosted);
 //   }
 
 #include "common/component_context.hpp"
@@ -25,11 +26,39 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace swiftlet {
 
+/// Stops an executor once it runs, and one that starts after the request at once.
+class StopLatch {
+ public:
+  void request() {
+    std::lock_guard lock(mutex_);
+    requested_ = true;
+    if (running_) running_->stop();
+  }
+  /// The executor that request() stops from now on (nullptr: none).
+  void attach(Executor* e) {
+    std::lock_guard lock(mutex_);
+    running_ = e;
+    if (requested_ && e) e->stop();
+  }
+
+ private:
+  std::mutex mutex_;
+  Executor* running_ = nullptr;
+  bool requested_ = false;
+};
+
+/// A component run on a thread of a host process (`swiftlet launch --compose`) rather than as
+/// a process of its own: no signal handling (the host has it), logs to its file only, and
+/// stopped through stop() where a process would get SIGTERM.
+struct Hosted {
+  StopLatch stop;
+};
 
 /// Options every process accepts.
 struct CommonOptions {
@@ -43,6 +72,7 @@ struct CommonOptions {
   double health_rate_hz = 2.0;         // Hz
   bool print_params = false;           // print the effective parameters as YAML and exit
   bool lockstep = false;               // --lockstep: step on sim/clock (follower)
+  int participant_id = -1;             // --participant-id; -1: SWIFTLET_PARTICIPANT_ID, else probed
   int lockstep_master = -1;            // --lockstep-master N: be the clock master for N followers
   double lockstep_end_s = 0.0;         // master: stop after this sim time, s (0: never)
   double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
@@ -67,10 +97,11 @@ std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node);
 
 void add_common_options(CLI::App& app, CommonOptions& o);
 
-/// Runs a component process until SIGINT/SIGTERM or until it stops its executor. Exit codes:
-/// 0 clean stop, 1 runtime failure (DDS), 2 bad command line or parameters.
+/// Runs a component until SIGINT/SIGTERM (hosted: Hosted::stop) or until it stops its executor.
+/// Exit codes: 0 clean stop, 1 runtime failure (DDS), 2 bad command line or parameters.
 template <class Params, class Make>
-int run_component(int argc, char** argv, const char* default_name, const char* description, Make make) {
+int run_component(int argc, char** argv, const char* default_name, const char* description, Make make,
+                  Hosted* hosted = nullptr) {
   CommonOptions opts;
   opts.name = default_name;
   CLI::App app{description, default_name};
@@ -96,7 +127,8 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
 
   std::shared_ptr<spdlog::logger> log;
   try {
-    log = make_logger(opts.name, opts.log_level, opts.log_dir.empty() ? default_log_dir() : opts.log_dir);
+    log = make_logger(opts.name, opts.log_level, opts.log_dir.empty() ? default_log_dir() : opts.log_dir,
+                      /*to_stderr=*/hosted == nullptr);
   } catch (const std::exception& e) {
     std::cerr << default_name << ": " << e.what() << "\n";
     return params::kParamErrorExitCode;
@@ -114,24 +146,24 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   }
 
   // Signals are blocked before DDS starts its threads; the executor they stop comes later.
-  std::mutex executor_mutex;
-  Executor* running = nullptr;
-  bool stop_early = false;
-  ShutdownSignals signals([&](int sig) {
-    log->info("signal {}: stopping", sig);
-    std::lock_guard lock(executor_mutex);
-    stop_early = true;
-    if (running) running->stop();
-  });
+  StopLatch own_latch;
+  StopLatch& latch = hosted ? hosted->stop : own_latch;
+  std::optional<ShutdownSignals> signals;
+  if (!hosted) {
+    signals.emplace([&](int sig) {
+      log->info("signal {}: stopping", sig);
+      latch.request();
+    });
+  }
   try {
     const int domain = opts.domain >= 0 ? opts.domain : domain_from_env(0);
-    Node node(NodeOptions{opts.name, domain, opts.qos_file});
+    Node node(NodeOptions{opts.name, domain, opts.qos_file, opts.participant_id, /*data_sharing=*/hosted == nullptr});
     std::unique_ptr<Executor> executor = make_executor(opts, node);
-    {
-      std::lock_guard lock(executor_mutex);
-      running = executor.get();
-      if (stop_early) executor->stop();
-    }
+    latch.attach(executor.get());
+    struct Detach {
+      StopLatch& latch;
+      ~Detach() { latch.attach(nullptr); }
+    } detach{latch};
     node.set_gated(opts.lockstep || opts.lockstep_master >= 0);
     {
       HealthReporter health(node, *executor, log, opts.health_rate_hz);
@@ -144,15 +176,11 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
       executor->spin();
       log->info("stopping");
     }
-    std::lock_guard lock(executor_mutex);
-    running = nullptr;
   } catch (const params::ParamError& e) {
     log->error("parameter error: {}", e.what());
     return params::kParamErrorExitCode;
   } catch (const std::exception& e) {
     log->critical("{}", e.what());
-    std::lock_guard lock(executor_mutex);
-    running = nullptr;
     return 1;
   }
   log->info("stopped");

@@ -5,6 +5,4 @@ add_library(swiftlet_sim STATIC
   imu.cpp)
 target_link_libraries(swiftlet_sim PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-# node executable: added by the runtime owner
-add_executable(swiftlet_plant plant_node.cpp)
-target_link_libraries(swiftlet_plant PRIVATE swiftlet_sim swiftlet_common swiftlet_warnings)
+swiftlet_component(plant TARGET swiftlet_plant SOURCES plant_node.cpp LIBS swiftlet_sim)

@@ -1,6 +1,7 @@
 // The plant process: integrates the vehicle under the latest motor command and publishes
 // sim/truth and sensors/imu every tick.
 
+#include "components/entries.hpp"
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/paths.hpp"
@@ -103,10 +104,13 @@ class PlantNode {
 }  // namespace
 }  // namespace swiftlet::sim
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int plant_main(int argc, char** argv, Hosted* hosted) {
   return run_component<sim::PlantNodeParams>(argc, argv, "plant", "swiftlet plant simulator",
                                              [](ComponentContext& ctx, const sim::PlantNodeParams& p) {
                                                return std::make_unique<sim::PlantNode>(ctx, p);
-                                             });
+                                             }, hosted);
 }
+
+}  // namespace swiftlet

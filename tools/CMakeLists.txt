@@ -19,9 +19,11 @@ target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nl
 add_library(swiftlet_launch STATIC
   launch/scenario.cpp
   launch/launcher.cpp
+  launch/hosted_component.cpp
   launch/launch_command.cpp)
 target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
-  PRIVATE swiftlet_warnings)
+  swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
+  swiftlet_recorder_entry PRIVATE swiftlet_warnings)
 
 # In-process closed loop (plant + INDI + guidance, no DDS) and the transition-loss fit.
 add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp)

@@ -30,6 +30,7 @@ struct SweepOptions {
   int repeat = 1;
   std::string out;
   bool realtime = false;
+  bool compose = false;
   int domain = -1;
 };
 
@@ -130,6 +131,7 @@ int run_sweep(const SweepOptions& o) {
         lo.seed = static_cast<std::uint64_t>(1 + r);
         lo.quiet = true;
         lo.domain = o.domain;
+        lo.compose = o.compose;
         lo.out_dir = out + "/run-" + std::to_string(run_index++);
         for (std::size_t k = 0; k < axes.size(); ++k) lo.set.push_back(axes[k].key + "=" + row.values[k]);
         std::cerr << "sweep: " << lo.out_dir << ":";
@@ -243,6 +245,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--repeat", o->repeat, "runs per combination, seeds 1..N")->check(CLI::Range(1, 100));
   cmd->add_option("--out", o->out, "sweep directory (default: runs/sweep-<scenario>-<time>)");
   cmd->add_flag("--realtime", o->realtime, "run in real time instead of lockstep");
+  cmd->add_flag("--compose", o->compose, "run each launch composed in one process (launch --compose)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->callback([o] { throw CLI::RuntimeError(run_sweep(*o)); });
 }

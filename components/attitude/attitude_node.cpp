@@ -4,6 +4,7 @@
 // again on the last gyro sample (IndiController::resolve), so a position correction does not
 // wait for the next gyro sample.
 
+#include "components/entries.hpp"
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/ownership_arbiter.hpp"
@@ -216,11 +217,14 @@ class AttitudeNode {
 }  // namespace
 }  // namespace swiftlet::attitude
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int attitude_main(int argc, char** argv, Hosted* hosted) {
   return run_component<attitude::AttitudeNodeParams>(
       argc, argv, "attitude", "swiftlet INDI attitude loop",
       [](ComponentContext& ctx, const attitude::AttitudeNodeParams& p) {
         return std::make_unique<attitude::AttitudeNode>(ctx, p);
-      });
+      }, hosted);
 }
+
+}  // namespace swiftlet

@@ -2,6 +2,7 @@
 // sample at its stamp, and publishes estimator/state once the first mocap sample has given it a
 // position: for every IMU sample, and in event mode also for every accepted mocap sample.
 
+#include "components/entries.hpp"
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/paths.hpp"
@@ -150,11 +151,14 @@ class EstimatorNode {
 }  // namespace
 }  // namespace swiftlet::estimator
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int estimator_main(int argc, char** argv, Hosted* hosted) {
   return run_component<estimator::EstimatorNodeParams>(
       argc, argv, "estimator", "swiftlet state estimator (complementary filter)",
       [](ComponentContext& ctx, const estimator::EstimatorNodeParams& p) {
         return std::make_unique<estimator::EstimatorNode>(ctx, p);
-      });
+      }, hosted);
 }
+
+}  // namespace swiftlet

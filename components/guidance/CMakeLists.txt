@@ -14,6 +14,4 @@ target_link_libraries(swiftlet_guidance PUBLIC Eigen3::Eigen swiftlet_root_inclu
 add_library(swiftlet_mission STATIC mission.cpp flightplan_file.cpp)
 target_link_libraries(swiftlet_mission PUBLIC swiftlet_params Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-add_executable(swiftlet_guidance_node guidance_node.cpp)
-set_target_properties(swiftlet_guidance_node PROPERTIES OUTPUT_NAME swiftlet_guidance)
-target_link_libraries(swiftlet_guidance_node PRIVATE swiftlet_guidance swiftlet_mission swiftlet_common swiftlet_warnings)
+swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance swiftlet_mission)

@@ -5,6 +5,4 @@ add_library(swiftlet_mocap STATIC
   mocap_source.cpp)
 target_link_libraries(swiftlet_mocap PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-add_executable(swiftlet_mocap_node mocap_node.cpp)
-set_target_properties(swiftlet_mocap_node PROPERTIES OUTPUT_NAME swiftlet_mocap)
-target_link_libraries(swiftlet_mocap_node PRIVATE swiftlet_mocap swiftlet_common swiftlet_warnings)
+swiftlet_component(mocap TARGET swiftlet_mocap_node SOURCES mocap_node.cpp LIBS swiftlet_mocap)

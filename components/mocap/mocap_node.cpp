@@ -1,6 +1,7 @@
 // The mocap process: feeds every sim/truth sample to the Optitrack-like source and publishes
 // mocap/pose when each sample's delivery time (latency + jitter) has come.
 
+#include "components/entries.hpp"
 #include "common/component.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/time.hpp"
@@ -116,10 +117,13 @@ class MocapNode {
 }  // namespace
 }  // namespace swiftlet::mocap
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int mocap_main(int argc, char** argv, Hosted* hosted) {
   return run_component<mocap::MocapNodeParams>(argc, argv, "mocap", "swiftlet Optitrack-like mocap source",
                                                [](ComponentContext& ctx, const mocap::MocapNodeParams& p) {
                                                  return std::make_unique<mocap::MocapNode>(ctx, p);
-                                               });
+                                               }, hosted);
 }
+
+}  // namespace swiftlet

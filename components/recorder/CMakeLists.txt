@@ -4,6 +4,4 @@ pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)  # GLOBAL: te
 add_library(swiftlet_recording STATIC recording.cpp)
 target_link_libraries(swiftlet_recording PUBLIC swiftlet_root_include PRIVATE PkgConfig::SQLITE3 swiftlet_warnings)
 
-add_executable(swiftlet_recorder_node recorder_node.cpp)
-set_target_properties(swiftlet_recorder_node PROPERTIES OUTPUT_NAME swiftlet_recorder)
-target_link_libraries(swiftlet_recorder_node PRIVATE swiftlet_recording swiftlet_common swiftlet_warnings)
+swiftlet_component(recorder TARGET swiftlet_recorder_node SOURCES recorder_node.cpp LIBS swiftlet_recording)

@@ -2,6 +2,7 @@
 // to the recording. In lockstep it sees every sample (the clock releases them); in real time
 // what it missed shows as gaps in seq.
 
+#include "components/entries.hpp"
 #include "common/cdr.hpp"
 #include "common/component.hpp"
 #include "components/recorder/recording.hpp"
@@ -96,10 +97,13 @@ class RecorderNode {
 }  // namespace
 }  // namespace swiftlet::recorder
 
-int main(int argc, char** argv) {
-  using namespace swiftlet;
+namespace swiftlet {
+
+int recorder_main(int argc, char** argv, Hosted* hosted) {
   return run_component<recorder::RecorderParams>(argc, argv, "recorder", "swiftlet recorder: every topic to SQLite",
                                                  [](ComponentContext& ctx, const recorder::RecorderParams& p) {
                                                    return std::make_unique<recorder::RecorderNode>(ctx, p);
-                                                 });
+                                                 }, hosted);
 }
+
+}  // namespace swiftlet

@@ -67,6 +67,11 @@ add_test(NAME scenario.determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-sideways.yaml ${CMAKE_BINARY_DIR}/test-runs/determinism 51 52)
 set_tests_properties(scenario.determinism PROPERTIES LABELS scenario TIMEOUT 300)
+# The same flight composed in one process (--compose) and as processes: byte-identical too.
+add_test(NAME scenario.compose.matches_processes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-sideways.yaml ${CMAKE_BINARY_DIR}/test-runs/compose 60 61 "" --compose)
+set_tests_properties(scenario.compose.matches_processes PROPERTIES LABELS scenario TIMEOUT 300)
 
 # Real time: a short scenario completes (domain 53).
 add_test(NAME scenario.realtime_smoke

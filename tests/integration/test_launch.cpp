@@ -1,5 +1,6 @@
 // The launcher as a user runs it: Ctrl-C and a crashing component both end the run with every
-// process gone and a run directory that says what happened.
+// process gone and a run directory that says what happened; --compose runs every component on a
+// thread of the launcher, faults that stop and start one included.
 #include "common/dds_node.hpp"
 #include "common/process.hpp"
 #include "common/shm_segments.hpp"
@@ -164,6 +165,73 @@ TEST(Launch, ScenarioTransportMustBeShmOrUdp) {
   const std::string log((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
   EXPECT_NE(log.find("key 'transport': value 'tcp' is not allowed; allowed: shm, udp"), std::string::npos) << log;
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// A copy of the failover scenario whose primary guidance is restarted (stopped, then started
+// again) rather than killed; faults as given.
+std::string restart_scenario(const fs::path& dir, const std::string& faults) {
+  std::string text = read_file(std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/failover.yaml");
+  const auto at = text.find("faults:");
+  const auto end = text.find("expect:");
+  text = text.substr(0, at) + "faults:\n" + faults + text.substr(end);
+  // Paths in a scenario are relative to deploy/.
+  const std::string path = (dir / "restart.yaml").string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Launch, ComposedRunIsOneProcessAndStopsAndStartsComponents) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = restart_scenario(dir, "  - {at_s: 2.5, restart: guidance}\n");
+  const std::string out = (dir / "run").string();
+  ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--compose", "--quiet", "--domain",
+                  "62", "--out", out},
+                 {}, (dir / "launch.log").string());
+  bool only_the_launcher = true;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        only_the_launcher = only_the_launcher && processes_on_domain(62, p.pid()).empty();
+        return p.poll().has_value();
+      },
+      120s));
+  const ExitStatus s = *p.poll();
+  const std::string log = read_file(dir / "launch.log");
+  EXPECT_TRUE(s.exited && s.code == 0) << s.describe() << "\n" << log;
+  EXPECT_TRUE(only_the_launcher) << "a component ran as a process of its own";
+  const auto m = read_metrics(out);
+  ASSERT_TRUE(m.is_object()) << log;
+  EXPECT_EQ(m["outcome"], "completed");
+  EXPECT_EQ(m["deployment"], "composed");
+  // The standby took over while the primary was gone, and the restarted primary took back.
+  ASSERT_EQ(m["handovers"].size(), 2u) << m.dump(2);
+  EXPECT_EQ(m["handovers"][0]["to"], "standby");
+  EXPECT_EQ(m["handovers"][1]["to"], "guidance");
+  // Each component wrote its own log, and nothing else of it reached the launcher's output.
+  EXPECT_NE(read_file(out + "/logs/guidance.log").find("stopping"), std::string::npos);
+  EXPECT_EQ(log.find("[guidance]"), std::string::npos) << log;
+}
+
+TEST(Launch, ComposeRefusesAKillFault) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose_kill";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = restart_scenario(dir, "  - {at_s: 2.5, kill: guidance}\n");
+  ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--compose", "--quiet", "--out",
+                  (dir / "run").string()},
+                 {}, (dir / "launch.log").string());
+  ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
+  const ExitStatus s = *p.poll();
+  const std::string log = read_file(dir / "launch.log");
+  EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
+  EXPECT_NE(log.find("a kill fault on 'guidance' needs a process to kill; run without --compose"), std::string::npos)
+      << log;
 }
 
 }  // namespace

@@ -11,6 +11,9 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario file (deploy/scenarios/NAME.yaml)")->required();
   auto* lockstep = cmd->add_flag_callback("--lockstep", [o] { o->mode = "lockstep"; }, "deterministic lockstep clock");
   cmd->add_flag_callback("--realtime", [o] { o->mode = "realtime"; }, "real time")->excludes(lockstep);
+  cmd->add_flag("--compose", o->compose,
+                "run every component on a thread of the launcher instead of as a process (samples go by "
+                "intra-process delivery); kill faults need processes");
   cmd->add_option("--out", o->out_dir, "run directory (default: runs/<scenario>-<controller>-<time>)");
   cmd->add_option("--controller", o->controller, "guidance controller")
       ->check(CLI::IsMember({"bangbang", "bangbang-comp", "pid"}));

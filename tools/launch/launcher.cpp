@@ -1,5 +1,7 @@
 #include "tools/launch/launcher.hpp"
 
+#include "tools/launch/hosted_component.hpp"
+
 #include "common/dds_node.hpp"
 #include "common/domain_ports.hpp"
 #include "common/eigen_msg.hpp"
@@ -61,10 +63,21 @@ msg::Flightplan to_msg(const guidance::Flightplan& plan) {
 
 struct Child {
   const ComponentSpec* spec = nullptr;
-  std::unique_ptr<ChildProcess> proc;
+  std::unique_ptr<ChildProcess> proc;      // run as a process
+  std::unique_ptr<HostedComponent> hosted;  // or on a thread of the launcher (--compose)
   bool stopping = false;      // the launcher ended it on purpose
   int restarts = 0;
-  int participant_id = -1;    // SWIFTLET_PARTICIPANT_ID of the running process; -1: probed
+  int participant_id = -1;    // of the running component; -1: probed
+
+  bool running() const { return proc || hosted; }
+  std::optional<ExitStatus> poll() { return proc ? proc->poll() : hosted->poll(); }
+  ExitStatus terminate(std::chrono::milliseconds grace) {
+    return proc ? proc->terminate(grace) : hosted->terminate(grace);
+  }
+  void reset() {
+    proc.reset();
+    hosted.reset();
+  }
 };
 
 class Launcher {
@@ -128,6 +141,8 @@ class Launcher {
   std::map<std::uint64_t, msg::ParamReply> ctl_answered_;  // request_id -> reply (requests are resent)
   std::chrono::steady_clock::time_point wall_start_;
   std::chrono::steady_clock::time_point last_progress_;
+  std::chrono::steady_clock::time_point first_step_wall_, last_step_wall_;  // the launcher's loop
+  double last_step_t_s_ = 0.0;  // s of flight at its last step
 };
 
 std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
@@ -188,25 +203,33 @@ void Launcher::event(const std::string& kind, const std::string& detail) {
 }
 
 void Launcher::start(const ComponentSpec& c) {
-  // Participant ids: the launcher 0, then one per process started, never reused: the peers of a
-  // killed process keep its shared-memory port open until its lease expires, and a new process
+  // Participant ids: the launcher 0, then one per component started, never reused: the peers of
+  // a killed process keep its shared-memory port open until its lease expires, and a new process
   // on that port was seen not to hear from them. Past the last id, Fast DDS probes for one.
-  std::map<std::string, std::string> env;
   const int participant_id = next_participant_id_ <= kMaxParticipantId ? next_participant_id_++ : -1;
-  if (participant_id >= 0) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(participant_id);
-  env["SWIFTLET_TRANSPORT"] = c.transport;
-  auto proc = std::make_unique<ChildProcess>(argv_for(c), env,
-                                             logs_ + "/" + c.name + ".out");
+  std::unique_ptr<ChildProcess> proc;
+  std::unique_ptr<HostedComponent> hosted;
+  if (o_.compose) {
+    auto argv = argv_for(c);
+    if (participant_id >= 0) argv.insert(argv.end(), {"--participant-id", std::to_string(participant_id)});
+    hosted = std::make_unique<HostedComponent>(component_entry(c.executable), std::move(argv));
+  } else {
+    std::map<std::string, std::string> env;
+    if (participant_id >= 0) env["SWIFTLET_PARTICIPANT_ID"] = std::to_string(participant_id);
+    env["SWIFTLET_TRANSPORT"] = c.transport;
+    proc = std::make_unique<ChildProcess>(argv_for(c), env, logs_ + "/" + c.name + ".out");
+  }
   std::lock_guard lock(mutex_);
   for (auto& ch : children_) {
     if (ch.spec == &c) {
       ch.proc = std::move(proc);
+      ch.hosted = std::move(hosted);
       ch.stopping = false;
       ch.participant_id = participant_id;
       return;
     }
   }
-  children_.push_back(Child{&c, std::move(proc), false, 0, participant_id});
+  children_.push_back(Child{&c, std::move(proc), std::move(hosted), false, 0, participant_id});
 }
 
 void Launcher::end(const std::string& outcome, const std::string& detail) {
@@ -231,12 +254,12 @@ void Launcher::watch_children() {
     {
       std::lock_guard lock(mutex_);
       for (auto& ch : children_) {
-        if (!ch.proc || ch.stopping) continue;
-        if (auto st = ch.proc->poll()) {
-          const std::string log = "logs/" + ch.spec->name + ".out";
+        if (!ch.running() || ch.stopping) continue;
+        if (auto st = ch.poll()) {
+          const std::string log = "logs/" + ch.spec->name + (ch.hosted ? ".log" : ".out");
           const std::string what = ch.spec->name + " exited unexpectedly (" + st->describe() + "); see " + log;
           remove_segments_of(ch, *st);
-          ch.proc.reset();
+          ch.reset();
           if (ch.spec->restart == "on-failure" && !lockstep_ && ch.restarts < 5) {
             ++ch.restarts;
             restart.push_back(ch.spec);
@@ -294,15 +317,15 @@ void Launcher::apply_fault(const Fault& f) {
   auto end_it = [this, c, kill = f.kind == "kill"] {
     std::lock_guard lock(mutex_);
     for (auto& ch : children_) {
-      if (ch.spec != c || !ch.proc) continue;
+      if (ch.spec != c || !ch.running()) continue;
       ch.stopping = true;
-      if (kill) {
+      if (kill) {  // never hosted: run() refuses kill faults with --compose
         ch.proc->kill_now();
         remove_segments_of(ch, *ch.proc->poll());
       } else {
-        remove_segments_of(ch, ch.proc->terminate());
+        remove_segments_of(ch, ch.terminate(std::chrono::milliseconds(1500)));
       }
-      ch.proc.reset();
+      ch.reset();
     }
   };
   // In lockstep the process ends between two ticks, after it has answered this one, so it
@@ -321,7 +344,7 @@ void Launcher::apply_fault(const Fault& f) {
 
 bool Launcher::running(const ComponentSpec* c) {
   std::lock_guard lock(mutex_);
-  return std::any_of(children_.begin(), children_.end(), [&](const Child& ch) { return ch.spec == c && ch.proc; });
+  return std::any_of(children_.begin(), children_.end(), [&](const Child& ch) { return ch.spec == c && ch.running(); });
 }
 
 std::string Launcher::ctl(const std::string& command, const std::string& args, bool& ok) {
@@ -403,6 +426,10 @@ void Launcher::tick(std::int64_t now_ns) {
                             std::to_string(plan_.laps) + " laps)");
   }
   const double t = ns_to_s(now_ns - t_start_ns_);
+  const auto wall_now = std::chrono::steady_clock::now();
+  if (t == 0.0) first_step_wall_ = wall_now;
+  last_step_wall_ = wall_now;
+  last_step_t_s_ = t;
   while (next_fault_ < s_.faults.size() && t >= s_.faults[next_fault_].at_s) apply_fault(s_.faults[next_fault_++]);
   for (auto it = pending_stops_.begin(); it != pending_stops_.end();) {
     const auto h = health_.find(it->replacement->name);
@@ -418,8 +445,10 @@ void Launcher::tick(std::int64_t now_ns) {
       ++it;
     }
   }
+  // A restart starts on a later tick than its stop: in lockstep the old one ends only after it
+  // has acknowledged this tick, and starting now would end it mid-tick.
   for (auto it = pending_restarts_.begin(); it != pending_restarts_.end();) {
-    if (now_ns >= it->first) {
+    if (now_ns > it->first) {
       event("restart", it->second->name);
       start(*it->second);
       if (follower_) follower_->announce_join(it->second->name);
@@ -487,6 +516,14 @@ int Launcher::run() {
     if (!s_.find(comp)) throw params::ParamError("--set '" + kv + "': the scenario has no component '" + comp + "'");
     cli_sets_[comp].push_back(kv.substr(dot + 1));
   }
+  if (o_.compose) {
+    for (const auto& f : s_.faults) {
+      if (f.kind == "kill") {
+        throw params::ParamError(s_.path + ": a kill fault on '" + f.component +
+                                 "' needs a process to kill; run without --compose");
+      }
+    }
+  }
   if (lockstep_) {
     for (const auto& f : s_.faults) {
       const ComponentSpec* c = s_.find(f.component);
@@ -517,7 +554,8 @@ int Launcher::run() {
   fs::remove(out_ + "/recording.sqlite-shm");
   fs::copy_file(s_.path, out_ + "/scenario.yaml", fs::copy_options::overwrite_existing);
   if (!o_.quiet) {
-    std::cerr << "launch: " << s_.name << " (" << (lockstep_ ? "lockstep" : "real time") << ", " << s_.controller
+    std::cerr << "launch: " << s_.name << " (" << (lockstep_ ? "lockstep" : "real time")
+              << (o_.compose ? ", composed in one process" : "") << ", " << s_.controller
               << ", seed " << s_.seed << ") on DDS domain " << domain_ << " -> " << out_ << "\n";
   }
 
@@ -528,11 +566,14 @@ int Launcher::run() {
     end("interrupted", "SIGINT/SIGTERM to the launcher");
   });
   {
-    Node node(NodeOptions{"launcher", domain_, "", 0});
+    Node node(NodeOptions{"launcher", domain_, "", 0, /*data_sharing=*/!o_.compose});
     if (lockstep_) {
       LockstepOptions lo;
       lo.timeout = std::chrono::nanoseconds(s_to_ns(o_.lockstep_timeout_s));
-      lo.observe_acks = true;  // kill, stop and restart faults end a process after its ack
+      // Kill, stop, restart and swap faults end a component after its ack. Watching every
+      // follower's ack costs a delivery per follower and tick, so only where one is due.
+      lo.observe_acks = std::any_of(s_.faults.begin(), s_.faults.end(),
+                                    [](const Fault& f) { return f.kind != "set" && f.kind != "start"; });
       auto f = std::make_unique<LockstepFollower>(node, lo);
       follower_ = f.get();
       executor = std::move(f);
@@ -596,20 +637,22 @@ int Launcher::run() {
     executor.reset();  // its clock reader and writer belong to the node
     follower_ = nullptr;
   }
-  // Every process gets SIGTERM at once, so none waits on another's clock; stragglers get SIGKILL.
+  // Every component is told to stop at once, so none waits on another's clock; stragglers that
+  // are processes get SIGKILL.
   {
     std::lock_guard lock(mutex_);
     for (auto& ch : children_) {
       if (ch.proc && !ch.proc->poll()) ::kill(ch.proc->pid(), SIGTERM);
+      if (ch.hosted) ch.hosted->request_stop();
     }
     for (auto& ch : children_) {
-      if (!ch.proc) continue;
-      const ExitStatus st = ch.proc->terminate(std::chrono::milliseconds(3000));
+      if (!ch.running()) continue;
+      const ExitStatus st = ch.terminate(std::chrono::milliseconds(3000));
       if (!(st.exited && st.code == 0)) {
         events_.push_back({0, "component-exit", ch.spec->name + " ended with " + st.describe()});
       }
       remove_segments_of(ch, st);
-      ch.proc.reset();
+      ch.reset();
     }
   }
   if (!failed_log_.empty()) print_log_tail(failed_log_);
@@ -630,7 +673,7 @@ void Launcher::print_log_tail(const std::string& log) const {
 }
 
 void Launcher::remove_segments_of(const Child& ch, const ExitStatus& st) {
-  if (st.exited || ch.participant_id < 0 || !ch.proc) return;
+  if (st.exited || ch.participant_id < 0 || !ch.proc) return;  // hosted ones end by returning
   remove_data_sharing_segments(ch.proc->pid(), ch.participant_id);
 }
 
@@ -649,11 +692,15 @@ int Launcher::finish() {
     recorder::Recording rec(db, recorder::Recording::Mode::ReadWrite);
     rec.set_meta("scenario", s_.name);
     rec.set_meta("mode", lockstep_ ? "lockstep" : "realtime");
+    rec.set_meta("deployment", o_.compose ? "composed" : "processes");
     rec.set_meta("controller", s_.controller);
     rec.set_meta("seed", std::to_string(s_.seed));
     rec.set_meta("outcome", outcome_.empty() ? "aborted" : outcome_);
     rec.set_meta("outcome_detail", outcome_detail_);
     rec.set_meta("wall_time_s", std::to_string(wall_s));
+    rec.set_meta("stepping_wall_s",
+                 std::to_string(std::chrono::duration<double>(last_step_wall_ - first_step_wall_).count()));
+    rec.set_meta("stepping_sim_s", std::to_string(last_step_t_s_));
     rec.set_meta("flightplan", s_.flightplan);
     for (const auto& e : events_) rec.add_event(e.t_ns, e.kind, e.detail);
   }

@@ -19,6 +19,7 @@ struct LaunchOptions {
   double lockstep_timeout_s = 10.0;      // s of wall time a lockstep tick may take before it is an error
   int rt_priority = 0;                   // SCHED_FIFO priority for every component but the recorder (0: off)
   std::string cpus;                      // CPU list for every component but the recorder (empty: any)
+  bool compose = false;                  // components on threads of the launcher, not processes
 };
 
 /// Runs a scenario end to end and returns the exit code: 0 when it completed and every

@@ -159,6 +159,11 @@ json compute_metrics(const RunData& run) {
   // rather than an exception out of every report.
   m["seed"] = parse_number<std::uint64_t>(meta("seed", "0"));
   m["wall_time_s"] = parse_number<double>(meta("wall_time_s", "0"));
+  m["deployment"] = meta("deployment", "processes");
+  // The flight alone, from the launcher's first step to its last: no start-up, discovery or
+  // shutdown, so stepping_sim_s / stepping_wall_s is the lockstep real-time factor.
+  m["stepping_wall_s"] = parse_number<double>(meta("stepping_wall_s", "0"));
+  m["stepping_sim_s"] = parse_number<double>(meta("stepping_sim_s", "0"));
   m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
   m["legs"] = json::array();
   m["laps"] = json::array();
