@@ -8,10 +8,15 @@
 #include "components/recorder/recording.hpp"
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
+#include <thread>
 #include <tuple>
+#include <utility>
 
 namespace swiftlet::recorder {
 namespace {
@@ -46,6 +51,7 @@ class RecorderNode {
     for (std::string name; std::getline(names, name, ',');) {
       if (!name.empty()) add<msg::Health>(topics::health(name), "health");
     }
+    writer_ = std::thread([this] { write_batches(); });
     ctx.executor.add_periodic("flush", p.flush_hz, [this](std::int64_t) { flush(); });
     // The file name only: the run directory differs between otherwise identical runs.
     ctx.health.set(msg::HEALTH_OK, "recording to " + std::filesystem::path(p.file).filename().string());
@@ -54,6 +60,12 @@ class RecorderNode {
   ~RecorderNode() {
     readers_.clear();
     flush();
+    {
+      std::lock_guard lock(batches_mutex_);
+      closing_ = true;
+    }
+    batches_cv_.notify_one();
+    writer_.join();
     ctx_.log->info("recorded {} samples", written_);
   }
 
@@ -70,12 +82,45 @@ class RecorderNode {
     readers_.push_back(std::shared_ptr<void>(sub.release(), [](void* q) { delete static_cast<Subscriber<T>*>(q); }));
   }
 
+  // The loop only hands the buffered samples over; SQLite takes them on a thread of its own, so
+  // that a lockstep tick (or a real-time loop) does not wait for the disk.
   void flush() {
     std::vector<RawSample> out;
     {
       std::lock_guard lock(mutex_);
       out.swap(buffer_);
     }
+    {
+      std::lock_guard lock(batches_mutex_);
+      // A write that failed ends the component from its loop, as it did when the loop wrote.
+      if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+      if (out.empty()) return;
+      batches_.push_back(std::move(out));
+    }
+    batches_cv_.notify_one();
+  }
+
+  void write_batches() {
+    for (;;) {
+      std::vector<RawSample> out;
+      {
+        std::unique_lock lock(batches_mutex_);
+        batches_cv_.wait(lock, [&] { return closing_ || !batches_.empty(); });
+        if (batches_.empty()) return;  // closing, everything written
+        out = std::move(batches_.front());
+        batches_.pop_front();
+      }
+      try {
+        write(out);
+      } catch (...) {
+        std::lock_guard lock(batches_mutex_);
+        failure_ = std::current_exception();
+        return;
+      }
+    }
+  }
+
+  void write(std::vector<RawSample>& out) {
     // Samples of one topic from two writers (a hot standby) are released in either order within
     // a lockstep tick; in this order identical runs write identical recordings. One writer's
     // samples keep theirs (seq rises).
@@ -91,7 +136,13 @@ class RecorderNode {
   std::mutex mutex_;
   std::vector<RawSample> buffer_;
   std::vector<std::shared_ptr<void>> readers_;
-  std::uint64_t written_ = 0;
+  std::mutex batches_mutex_;
+  std::condition_variable batches_cv_;
+  std::deque<std::vector<RawSample>> batches_;  // guarded by batches_mutex_: flushed, not yet written
+  bool closing_ = false;                        // guarded by batches_mutex_
+  std::exception_ptr failure_;                  // guarded by batches_mutex_: from the writer thread
+  std::thread writer_;                          // the only user of recording_ after construction
+  std::uint64_t written_ = 0;                   // by the writer thread; read after it ended
 };
 
 }  // namespace
