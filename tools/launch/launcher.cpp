@@ -565,6 +565,11 @@ int Launcher::run() {
     std::lock_guard lock(signal_mutex);
     end("interrupted", "SIGINT/SIGTERM to the launcher");
   });
+  // The real-time profiles assert liveliness every 25 ms, which deadlocked composed components
+  // when Fast DDS delivered it intra-process; lockstep's profiles assert none, and a composed
+  // lockstep run measured 20.2-21.3x real time with intra-process discovery against 13-21x
+  // without (seven runs each).
+  if (o_.compose && !lockstep_) Node::deliver_builtin_by_transport();
   {
     Node node(NodeOptions{"launcher", domain_, "", 0, /*data_sharing=*/!o_.compose});
     if (lockstep_) {
