@@ -73,15 +73,25 @@ TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
   std::unique_ptr<Member> b;
   auto b_reader = a.node->subscriber<msg::Health>("test/b", "health", 1024);
   std::vector<std::uint64_t> b_stamps_seen_by_a;
+  std::thread starter;
   a.exec->add_periodic("launcher", 1000.0, [&](std::int64_t t) {
     b_reader->drain([&](const msg::Health& h) { b_stamps_seen_by_a.push_back(h.stamp_ns()); });
     const auto k = tick_of(t);
     if (k == kJoinAt) {
-      b = std::make_unique<Member>("b", false);
-      b->start();
+      // As the launcher starts a process or a thread: the loop may run on a DDS listener thread,
+      // which must not wait for a new participant's discovery.
+      starter = std::thread([&] {
+        b = std::make_unique<Member>("b", false);
+        b->start();
+      });
       a.exec->announce_join("b");
     }
-    if (k == kLeaveAt) a.exec->end_after_tick("b", [&] { b->finish(); });
+    if (k == kLeaveAt) {
+      a.exec->end_after_tick("b", [&] {
+        starter.join();  // long done: b said hello before it was admitted
+        b->finish();
+      });
+    }
   });
   a.start();
   std::thread m([&] { master.spin(); });
