@@ -327,46 +327,60 @@ for mode, (m, rc, procs, probe) in runs.items():
     P("")
     procs_table(procs)
 
-m, rc, procs, probe = run_info("ls")
-sim_t, wall_t = m.get("sim_time_s"), m.get("wall_time_s")
-rtf = sim_t / wall_t if sim_t and wall_t else None
-steady = None
-try:
-    pts = [tuple(map(float, l.split())) for l in open(os.path.join(work, "ls_progress.txt")) if l.strip()]
-    pts = [p for p in pts if p[1] > 0]
-    if len(pts) >= 2 and pts[-1][0] > pts[0][0]:
-        steady = {"rtf": (pts[-1][1] - pts[0][1]) / (pts[-1][0] - pts[0][0]), "from_sim_s": pts[0][1],
-                  "to_sim_s": pts[-1][1], "wall_s": pts[-1][0] - pts[0][0], "points": len(pts)}
-except OSError:
-    pass
-truth = probe.get("truth", {})
-res["lockstep"] = {"scenario": ls_scenario, "launcher_rc": rc, "outcome": m.get("outcome"), "sim_time_s": sim_t,
-                   "wall_time_s": wall_t, "rtf": rtf, "steady": steady, "truth": truth, "processes": procs,
-                   "health": probe.get("health")}
-P("")
-P(f"## 4. Lockstep real-time factor: `{ls_scenario}` (outcome {m.get('outcome', 'n/a')}, launcher exit {rc})")
-P("")
-P("| figure | value | anchor | ratio |")
-P("|---|---|---|---|")
-if rtf:
-    P(f"| sim_time_s / wall_time_s (metrics.json; wall includes start-up, discovery, shutdown) | "
-      f"{fmt(sim_t, 2)} s / {fmt(wall_t, 2)} s | 1.0 (real time); aim 20x | {fmt(rtf, 2)}x; {fmt(rtf / 20, 2)} of aim |")
-if steady:
-    P(f"| steady state: sim time advanced / wall time between the launcher's progress lines "
-      f"(t {fmt(steady['from_sim_s'], 2)} to {fmt(steady['to_sim_s'], 2)} s) | {fmt(steady['wall_s'], 2)} s wall | "
-      f"1.0; aim 20x | {fmt(steady['rtf'], 2)}x; {fmt(steady['rtf'] / 20, 2)} of aim |")
-if truth.get("count"):
-    ticks = truth["count"]
-    per_tick = (steady["wall_s"] / ((steady["to_sim_s"] - steady["from_sim_s"]) * 512)) * 1e6 if steady else None
-    P(f"| sim/truth samples recorded | {ticks} over {fmt((truth['last_stamp_ns'] - truth['first_stamp_ns']) * 1e-9, 2)} s sim | | "
-      f"{fmt(per_tick)} us wall per 1/512 s of sim (steady) |")
-best = steady["rtf"] if steady else rtf
-if best:
-    aims.append(("lockstep >= 20x real time", f"{fmt(best, 2)}x (steady)", best >= 20))
-P("")
-P("Processes during the lockstep run:")
-P("")
-procs_table(procs)
+def steady_rtf(prefix):
+    m = run_info(prefix)[0]
+    sim, wall = m.get("stepping_sim_s"), m.get("stepping_wall_s")
+    return sim / wall if sim and wall else None
+
+
+# The composed runs: the one with the median steady real-time factor is shown, all are listed.
+composed = sorted((p for p in (f"ls_compose{k}" for k in (1, 2, 3)) if os.path.exists(os.path.join(work, f"{p}.rc"))),
+                  key=lambda p: steady_rtf(p) or 0.0)
+composed_rtfs = [steady_rtf(p) for p in sorted(composed)]
+LOCKSTEP = [("ls", "processes")]
+if composed:
+    LOCKSTEP.append((composed[len(composed) // 2], "composed in one process (--compose)"))
+res["lockstep"] = {}
+for prefix, deployment in LOCKSTEP:
+    if not os.path.exists(os.path.join(work, f"{prefix}.rc")):
+        continue
+    m, rc, procs, probe = run_info(prefix)
+    sim_t, wall_t = m.get("sim_time_s"), m.get("wall_time_s")
+    rtf = sim_t / wall_t if sim_t and wall_t else None
+    st_sim, st_wall = m.get("stepping_sim_s"), m.get("stepping_wall_s")
+    steady = st_sim / st_wall if st_sim and st_wall else None
+    truth = probe.get("truth", {})
+    res["lockstep"][prefix] = {"scenario": ls_scenario, "deployment": deployment, "launcher_rc": rc,
+                               "outcome": m.get("outcome"), "sim_time_s": sim_t, "wall_time_s": wall_t, "rtf": rtf,
+                               "stepping_sim_s": st_sim, "stepping_wall_s": st_wall, "steady_rtf": steady,
+                               "truth": truth, "processes": procs, "health": probe.get("health")}
+    P("")
+    P(f"## 4. Lockstep real-time factor, {deployment}: `{ls_scenario}` (outcome {m.get('outcome', 'n/a')}, "
+      f"launcher exit {rc})")
+    P("")
+    P("| figure | value | anchor | ratio |")
+    P("|---|---|---|---|")
+    if rtf:
+        P(f"| sim_time_s / wall_time_s (metrics.json; wall includes start-up, discovery, shutdown) | "
+          f"{fmt(sim_t, 2)} s / {fmt(wall_t, 2)} s | 1.0 (real time); aim 20x | {fmt(rtf, 2)}x; {fmt(rtf / 20, 2)} of aim |")
+    if steady:
+        P(f"| steady state: stepping_sim_s / stepping_wall_s (metrics.json: the launcher's first step to its last) | "
+          f"{fmt(st_sim, 2)} s / {fmt(st_wall, 2)} s | 1.0; aim 20x | {fmt(steady, 2)}x; {fmt(steady / 20, 2)} of aim |")
+    if prefix.startswith("ls_compose") and len(composed_rtfs) > 1:
+        P(f"| steady state of each composed run, in order (this table: the median) | "
+          f"{', '.join(fmt(r, 2) + 'x' for r in composed_rtfs)} | | |")
+        res["lockstep"][prefix]["steady_rtf_of_each_run"] = composed_rtfs
+    if truth.get("count") and steady:
+        P(f"| sim/truth samples recorded | {truth['count']} over "
+          f"{fmt((truth['last_stamp_ns'] - truth['first_stamp_ns']) * 1e-9, 2)} s sim | | "
+          f"{fmt(st_wall / (st_sim * 512) * 1e6)} us wall per 1/512 s of sim (steady) |")
+    best = steady or rtf
+    if best:
+        aims.append((f"lockstep >= 20x real time ({deployment})", f"{fmt(best, 2)}x (steady)", best >= 20))
+    P("")
+    P(f"Processes during the lockstep run, {deployment}:")
+    P("")
+    procs_table(procs)
 
 P("")
 P("## Aims")
