@@ -101,25 +101,31 @@ std::vector<LoopReport> LockstepLoops::take_reports(std::int64_t t_ns) {
   return out;
 }
 
+namespace {
+
+// Every reader but the clock's has received what counts names for its topic (topics absent
+// from counts are released as they come).
+bool inputs_in(const std::vector<GatedReader*>& readers, const std::map<std::string, std::uint64_t>& counts) {
+  for (const auto* r : readers) {
+    if (is_clock_topic(r->topic())) continue;
+    const auto it = counts.find(r->topic());
+    if (it != counts.end() && r->arrived() < it->second) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& counts, std::chrono::nanoseconds timeout,
                     const std::atomic<bool>& stop) {
   const auto readers = node.readers();
-  auto reached = [&](const GatedReader* r) {
-    const auto it = counts.find(r->topic());
-    return it == counts.end() || r->arrived() >= it->second;
-  };
-  auto all_reached = [&] {
-    for (const auto* r : readers) {
-      if (!is_clock_topic(r->topic()) && !reached(r)) return false;
-    }
-    return true;
-  };
   // Waiting registers with the node and builds a predicate; in one process the inputs are in.
-  const bool ok = all_reached() || node.wait_for_arrival([&] { return stop.load() || all_reached(); }, timeout);
+  const bool ok = inputs_in(readers, counts) ||
+                  node.wait_for_arrival([&] { return stop.load() || inputs_in(readers, counts); }, timeout);
   if (stop.load()) return false;
   if (!ok) {
-    for (const auto* r : readers) {
-      if (!is_clock_topic(r->topic()) && !reached(r)) {
+    for (auto* r : readers) {
+      if (!inputs_in({r}, counts)) {
         throw LockstepError("lockstep: topic '" + r->topic() + "': received " + std::to_string(r->arrived()) + " of " +
                             std::to_string(counts.at(r->topic())) + " samples published before this tick (lost?)");
       }
@@ -231,7 +237,7 @@ void LockstepFollower::pump(bool on_listener) {
       continue;
     }
     const auto counts = counts_of(c);
-    if (on_listener && !inputs_arrived(counts)) break;
+    if (on_listener && !inputs_in(node_.readers(), counts)) break;
     if (!run(c, counts)) return;  // stopped
     // Ending a participant waits for its ack, which may come by this very listener thread.
     if (on_listener && !ending_.empty()) {
@@ -261,15 +267,6 @@ std::map<std::string, std::uint64_t> LockstepFollower::counts_of(const msg::Cloc
     }
   }
   return counts;
-}
-
-bool LockstepFollower::inputs_arrived(const std::map<std::string, std::uint64_t>& counts) const {
-  for (const auto* r : node_.readers()) {
-    if (is_clock_topic(r->topic())) continue;
-    const auto it = counts.find(r->topic());
-    if (it != counts.end() && r->arrived() < it->second) return false;
-  }
-  return true;
 }
 
 void LockstepFollower::join(const msg::Clock& tick) {

@@ -109,7 +109,6 @@ class LockstepFollower final : public LockstepExecutor {
   /// first, as they always do when every participant shares one process.
   void pump(bool on_listener);
   std::map<std::string, std::uint64_t> counts_of(const msg::Clock& tick) const;
-  bool inputs_arrived(const std::map<std::string, std::uint64_t>& counts) const;
   void join(const msg::Clock& tick);
   /// Releases the tick's inputs and runs the loops due; false when stopped meanwhile.
   bool run(const msg::Clock& tick, const std::map<std::string, std::uint64_t>& counts);

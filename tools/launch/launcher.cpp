@@ -417,8 +417,10 @@ void Launcher::take_ctl_requests() {
 
 void Launcher::tick(std::int64_t now_ns) {
   take_ctl_requests();
+  const auto wall_now = std::chrono::steady_clock::now();
   if (t_start_ns_ < 0) {
     t_start_ns_ = now_ns;
+    first_step_wall_ = wall_now;
     msg::Flightplan m = to_msg(plan_);
     m.stamp_ns(static_cast<std::uint64_t>(now_ns));
     plan_pub_->publish(m);
@@ -426,8 +428,6 @@ void Launcher::tick(std::int64_t now_ns) {
                             std::to_string(plan_.laps) + " laps)");
   }
   const double t = ns_to_s(now_ns - t_start_ns_);
-  const auto wall_now = std::chrono::steady_clock::now();
-  if (t == 0.0) first_step_wall_ = wall_now;
   last_step_wall_ = wall_now;
   last_step_t_s_ = t;
   while (next_fault_ < s_.faults.size() && t >= s_.faults[next_fault_].at_s) apply_fault(s_.faults[next_fault_++]);
@@ -577,8 +577,9 @@ int Launcher::run() {
       lo.timeout = std::chrono::nanoseconds(s_to_ns(o_.lockstep_timeout_s));
       // Kill, stop, restart and swap faults end a component after its ack. Watching every
       // follower's ack costs a delivery per follower and tick, so only where one is due.
-      lo.observe_acks = std::any_of(s_.faults.begin(), s_.faults.end(),
-                                    [](const Fault& f) { return f.kind != "set" && f.kind != "start"; });
+      lo.observe_acks = std::any_of(s_.faults.begin(), s_.faults.end(), [](const Fault& f) {
+        return f.kind == "kill" || f.kind == "stop" || f.kind == "restart" || f.kind == "swap";
+      });
       auto f = std::make_unique<LockstepFollower>(node, lo);
       follower_ = f.get();
       executor = std::move(f);
