@@ -3,7 +3,6 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include "common/domain_ports.hpp"
 #include "common/paths.hpp"
@@ -109,13 +108,6 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
-}
-
-void Node::deliver_builtin_by_transport() {
-  using eprosima::fastrtps::xmlparser::XMLProfileManager;
-  auto settings = XMLProfileManager::library_settings();
-  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_USER_DATA_ONLY;
-  XMLProfileManager::library_settings(settings);
 }
 
 Node::~Node() {

@@ -97,12 +97,6 @@ class Node {
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
 
-  /// Discovery and liveliness messages between participants of this process go by the
-  /// transports from now on, user data stays intra-process; call it before the first Node.
-  /// Fast DDS 2.9 delivering its builtin endpoints intra-process deadlocked two participants'
-  /// liveliness assertions (each event thread in WLPListener waiting for the other's mutex).
-  static void deliver_builtin_by_transport();
-
   const std::string& name() const { return options_.name; }
   /// True for a sample written by this node's own participant.
   bool own(const eprosima::fastdds::dds::SampleInfo& info) const {

@@ -80,13 +80,6 @@ add_test(NAME scenario.realtime_smoke
 # Real-time flights run alone: beside two lockstep launches (scenario.determinism) on the 2-core
 # CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
 set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
-# Real time composed in one process, event-driven: components' liveliness and discovery go by the
-# transports (Node::deliver_builtin_by_transport); intra-process they deadlocked (domain 76).
-add_test(NAME scenario.compose.realtime_event
-  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --compose --quiet
-    --set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event
-    --domain 76 --out ${CMAKE_BINARY_DIR}/test-runs/compose_realtime_event)
-set_tests_properties(scenario.compose.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Real time, event-driven: the estimator publishes on mocap, attitude re-solves for setpoints
 # from new mocap samples, bodies run inline on the listener threads; the flight still meets the

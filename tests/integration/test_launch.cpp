@@ -234,4 +234,19 @@ TEST(Launch, ComposeRefusesAKillFault) {
       << log;
 }
 
+TEST(Launch, ComposeRefusesRealTime) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose_realtime";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
+                  std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml", "--realtime", "--compose",
+                  "--quiet", "--out", (dir / "run").string()},
+                 {}, (dir / "launch.log").string());
+  ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
+  const ExitStatus s = *p.poll();
+  const std::string log = read_file(dir / "launch.log");
+  EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
+  EXPECT_NE(log.find("--compose runs lockstep only; a real-time run needs processes"), std::string::npos) << log;
+}
+
 }  // namespace

@@ -517,6 +517,15 @@ int Launcher::run() {
     cli_sets_[comp].push_back(kv.substr(dot + 1));
   }
   if (o_.compose) {
+    // Fast DDS 2.9 between participants of one process, in real time: delivering discovery and
+    // liveliness intra-process, two components' 25 ms liveliness assertions deadlocked each
+    // other (gdb: each event thread in WLPListener waiting for the other's mutex); delivering
+    // them by the transports instead, a writer delivered to a reader deleted a moment before
+    // (SIGSEGV in StatelessWriter::intraprocess_delivery, 1 run in 4 as the run ended).
+    // Lockstep's profiles assert no liveliness, and its components end between ticks.
+    if (!lockstep_) {
+      throw params::ParamError("--compose runs lockstep only; a real-time run needs processes (drop --compose)");
+    }
     for (const auto& f : s_.faults) {
       if (f.kind == "kill") {
         throw params::ParamError(s_.path + ": a kill fault on '" + f.component +
@@ -565,11 +574,6 @@ int Launcher::run() {
     std::lock_guard lock(signal_mutex);
     end("interrupted", "SIGINT/SIGTERM to the launcher");
   });
-  // The real-time profiles assert liveliness every 25 ms, which deadlocked composed components
-  // when Fast DDS delivered it intra-process; lockstep's profiles assert none, and a composed
-  // lockstep run measured 20.2-21.3x real time with intra-process discovery against 13-21x
-  // without (seven runs each).
-  if (o_.compose && !lockstep_) Node::deliver_builtin_by_transport();
   {
     Node node(NodeOptions{"launcher", domain_, "", 0, /*data_sharing=*/!o_.compose});
     if (lockstep_) {
