@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -256,15 +257,18 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
     return latest_;
   }
 
-  /// Calls f(sample) for every sample queued since the last drain; returns how many.
+  /// Calls f(sample) for every sample queued since the last drain, as an rvalue (f may keep
+  /// it); returns how many.
   template <class F>
   std::size_t drain(F&& f) {
-    std::deque<T> taken;
+    // A vector: an empty one allocates nothing, and drains run several times per lockstep tick.
+    std::vector<T> taken;
     {
       std::lock_guard lock(mutex_);
-      taken.swap(queue_);
+      taken.assign(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
+      queue_.clear();
     }
-    for (const auto& s : taken) f(s);
+    for (auto& s : taken) f(std::move(s));
     return taken.size();
   }
 
@@ -291,7 +295,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   int matched_writers() const override { return matched_.load(); }
 
   void release(std::optional<std::uint64_t> count) override {
-    std::deque<Sourced> ready;
+    std::vector<Sourced> ready;  // every reader is released every tick, mostly with nothing ready
     {
       std::lock_guard lock(mutex_);
       while (!pending_.empty() && (!count || released_ < *count)) {
@@ -326,7 +330,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
       if (gated_) {
         std::lock_guard lock(mutex_);
         if (sample.seq() < drop_below_ && !node_.own(info)) continue;  // published before this node joined
-        pending_.push_back({sample, source_ns});
+        pending_.push_back({std::move(sample), source_ns});  // take_next_sample() assigns every field
         arrived_.fetch_add(1);
       } else {
         make_visible(sample, source_ns);

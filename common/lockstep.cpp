@@ -43,6 +43,27 @@ std::map<std::string, std::uint64_t> own_counts(const Node& node) {
   return counts;
 }
 
+// Adds own_counts() to seq (merged by topic) without a map in between: the master and every
+// follower do this every tick.
+template <class Seq>
+void fill_own_counts(Seq& seq, const Node& node, std::size_t max) {
+  for (const auto* w : node.writers()) {
+    if (is_clock_topic(w->topic())) continue;
+    const auto same = std::find_if(seq.begin(), seq.end(), [&](const msg::TopicCount& c) {
+      return std::strcmp(c.topic().c_str(), w->topic().c_str()) == 0;
+    });
+    if (same != seq.end()) {
+      same->published(same->published() + w->published());
+      continue;
+    }
+    if (seq.size() >= max) throw LockstepError("lockstep: more than " + std::to_string(max) + " topics to count");
+    msg::TopicCount c;
+    c.topic(w->topic());
+    c.published(w->published());
+    seq.push_back(c);
+  }
+}
+
 template <class Seq>
 std::map<std::string, std::uint64_t> to_map(const Seq& seq) {
   std::map<std::string, std::uint64_t> m;
@@ -103,39 +124,33 @@ std::vector<LoopReport> LockstepLoops::take_reports(std::int64_t t_ns) {
 
 namespace {
 
-// Every reader but the clock's has received what counts names for its topic (topics absent
-// from counts are released as they come).
-bool inputs_in(const std::vector<GatedReader*>& readers, const std::map<std::string, std::uint64_t>& counts) {
-  for (const auto* r : readers) {
-    if (is_clock_topic(r->topic())) continue;
-    const auto it = counts.find(r->topic());
-    if (it != counts.end() && r->arrived() < it->second) return false;
-  }
-  return true;
-}
+bool arrived(const TickInput& in) { return !in.count || in.reader->arrived() >= *in.count; }
+
+bool inputs_in(const std::vector<TickInput>& inputs) { return std::all_of(inputs.begin(), inputs.end(), arrived); }
 
 }  // namespace
 
-bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& counts, std::chrono::nanoseconds timeout,
+std::vector<TickInput> tick_inputs(const Node& node,
+                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of) {
+  std::vector<TickInput> inputs;
+  for (auto* r : node.readers()) {
+    if (!is_clock_topic(r->topic())) inputs.push_back({r, count_of(r->topic())});
+  }
+  return inputs;
+}
+
+bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chrono::nanoseconds timeout,
                     const std::atomic<bool>& stop) {
-  const auto readers = node.readers();
   // Waiting registers with the node and builds a predicate; in one process the inputs are in.
-  const bool ok = inputs_in(readers, counts) ||
-                  node.wait_for_arrival([&] { return stop.load() || inputs_in(readers, counts); }, timeout);
+  const bool ok =
+      inputs_in(inputs) || node.wait_for_arrival([&] { return stop.load() || inputs_in(inputs); }, timeout);
   if (stop.load()) return false;
   if (!ok) {
-    for (auto* r : readers) {
-      if (!inputs_in({r}, counts)) {
-        throw LockstepError("lockstep: topic '" + r->topic() + "': received " + std::to_string(r->arrived()) + " of " +
-                            std::to_string(counts.at(r->topic())) + " samples published before this tick (lost?)");
-      }
-    }
+    const auto& in = *std::find_if_not(inputs.begin(), inputs.end(), arrived);
+    throw LockstepError("lockstep: topic '" + in.reader->topic() + "': received " + std::to_string(in.reader->arrived()) +
+                        " of " + std::to_string(*in.count) + " samples published before this tick (lost?)");
   }
-  for (auto* r : readers) {
-    if (is_clock_topic(r->topic())) continue;
-    const auto it = counts.find(r->topic());
-    r->release(it == counts.end() ? std::nullopt : std::optional<std::uint64_t>(it->second));
-  }
+  for (const auto& in : inputs) in.reader->release(in.count);
   return true;
 }
 
@@ -220,7 +235,7 @@ void LockstepFollower::pump(bool on_listener) {
     finish(*unfinished_);
     unfinished_.reset();
   }
-  taken_ += clock_sub_->drain([&](const msg::Clock& c) { pending_ticks_.push_back(c); });
+  taken_ += clock_sub_->drain([&](msg::Clock&& c) { pending_ticks_.push_back(std::move(c)); });
   while (!unfinished_ && !pending_ticks_.empty() && !stop_.load()) {
     const msg::Clock& c = pending_ticks_.front();
     if (!admitted_) {
@@ -236,9 +251,9 @@ void LockstepFollower::pump(bool on_listener) {
       pending_ticks_.pop_front();  // the master sent this tick again for a joiner; answered already
       continue;
     }
-    const auto counts = counts_of(c);
-    if (on_listener && !inputs_in(node_.readers(), counts)) break;
-    if (!run(c, counts)) return;  // stopped
+    const auto inputs = inputs_of(c);
+    if (on_listener && !inputs_in(inputs)) break;
+    if (!run(c, inputs)) return;  // stopped
     // Ending a participant waits for its ack, which may come by this very listener thread.
     if (on_listener && !ending_.empty()) {
       unfinished_ = c;
@@ -251,22 +266,17 @@ void LockstepFollower::pump(bool on_listener) {
   if (on_listener && left_to_spin_.load()) node_.notify_arrival(this);
 }
 
-std::map<std::string, std::uint64_t> LockstepFollower::counts_of(const msg::Clock& tick) const {
-  // Only the topics this node reads (the clock counts every topic of the run), compared in
-  // place: this runs for every follower and tick.
-  std::map<std::string, std::uint64_t> counts;
-  for (const auto* r : node_.readers()) {
-    if (is_clock_topic(r->topic()) || counts.count(r->topic())) continue;
-    for (const auto& c : tick.counts()) {
-      if (std::strcmp(c.topic().c_str(), r->topic().c_str()) != 0) continue;
-      std::uint64_t n = c.published();
-      const auto off = join_offsets_.find(r->topic());
-      if (off != join_offsets_.end()) n -= std::min(n, off->second);
-      counts.emplace(r->topic(), n);
-      break;
-    }
-  }
-  return counts;
+std::vector<TickInput> LockstepFollower::inputs_of(const msg::Clock& tick) const {
+  // The clock counts every topic of the run; each is looked up in place, by name.
+  const auto& counts = tick.counts();
+  return tick_inputs(node_, [&](const std::string& topic) -> std::optional<std::uint64_t> {
+    const auto c = std::find_if(counts.begin(), counts.end(), [&](const msg::TopicCount& e) {
+      return std::strcmp(e.topic().c_str(), topic.c_str()) == 0;
+    });
+    if (c == counts.end()) return std::nullopt;
+    const auto off = join_offsets_.find(topic);
+    return off == join_offsets_.end() ? c->published() : c->published() - std::min(c->published(), off->second);
+  });
 }
 
 void LockstepFollower::join(const msg::Clock& tick) {
@@ -277,7 +287,8 @@ void LockstepFollower::join(const msg::Clock& tick) {
     const auto first = first_seq.find(r->topic());
     const std::uint64_t kept = r->join(first == first_seq.end() ? std::nullopt : std::optional(first->second));
     const auto off = offsets.find(r->topic());
-    join_offsets_[r->topic()] = off == offsets.end() ? 0 : off->second - std::min(kept, off->second);
+    const std::uint64_t skipped = off == offsets.end() ? 0 : off->second - std::min(kept, off->second);
+    if (skipped > 0) join_offsets_[r->topic()] = skipped;
   }
 }
 
@@ -295,12 +306,12 @@ void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_
   }
 }
 
-bool LockstepFollower::run(const msg::Clock& tick, const std::map<std::string, std::uint64_t>& counts) {
+bool LockstepFollower::run(const msg::Clock& tick, const std::vector<TickInput>& inputs) {
   ++ticks_;
   last_stamp_ = tick.stamp_ns();
   // Samples released at this tick are received at its time.
   now_ns_.store(static_cast<std::int64_t>(tick.stamp_ns()));
-  if (!release_inputs(node_, counts, options_.timeout, stop_)) return false;
+  if (!release_inputs(node_, inputs, options_.timeout, stop_)) return false;
   loops_.run_due(now_ns_.load());
   return true;
 }
@@ -317,7 +328,7 @@ void LockstepFollower::finish(const msg::Clock& tick) {
   ending_.clear();
   for (const auto& name : joining_) done.joining().push_back(name.substr(0, 31));
   joining_.clear();
-  fill(done.counts(), own_counts(node_), 16);
+  fill_own_counts(done.counts(), node_, 16);
   done.request_stop(stop_requested_);
   if (!done_pub_->publish(done)) {
     throw LockstepError("lockstep: " + node_.name() + " could not publish its StepDone for the tick at " +
@@ -395,7 +406,8 @@ std::vector<std::string> LockstepMaster::wait_for_followers() {
       // sample reaches a reader before the clock says it was published.
       std::vector<std::string> names;
       for (const auto& [name, h] : hellos_) {
-        live_[name] = h.published;
+        auto& counts = live_[name];
+        for (const auto& [topic, n] : h.published) set_count(counts, topic, n);
         names.push_back(name);
       }
       return names;
@@ -468,17 +480,15 @@ LockstepMaster::Writers LockstepMaster::live_writers(const std::map<std::string,
   return writers;
 }
 
-std::map<std::string, std::uint64_t> LockstepMaster::follower_totals() const {
-  std::map<std::string, std::uint64_t> totals = departed_;
-  for (const auto& [name, c] : live_) {
-    for (const auto& [topic, n] : c) totals[topic] += n;
-  }
-  return totals;
+void LockstepMaster::set_count(std::map<std::string, std::uint64_t>& counts, const std::string& topic, std::uint64_t n) {
+  auto& was = counts[topic];
+  totals_[topic] += n - was;  // a count only grows
+  was = n;
 }
 
 void LockstepMaster::fill_join(msg::Clock& clock, const std::vector<std::string>& joiners,
                                const std::map<std::string, std::uint64_t>& own_before) const {
-  std::map<std::string, std::uint64_t> offsets = follower_totals();
+  std::map<std::string, std::uint64_t> offsets = totals_;
   for (const auto& [topic, n] : own_before) offsets[topic] += n;
   // Joiners have published nothing yet, so they are no writers here.
   const auto writers = live_writers(own_before);
@@ -511,18 +521,21 @@ void LockstepMaster::spin() {
   for (std::uint64_t k = 1; !stop_.load(); ++k) {
     const std::int64_t t = static_cast<std::int64_t>(k) * period_ns;
     now_ns_.store(t);
-    const std::map<std::string, std::uint64_t> totals = follower_totals();
-    if (!release_inputs(node_, totals, options_.timeout, stop_)) return;
-    const std::map<std::string, std::uint64_t> own_before = own_counts(node_);
+    const auto inputs = tick_inputs(node_, [&](const std::string& topic) -> std::optional<std::uint64_t> {
+      const auto it = totals_.find(topic);
+      return it == totals_.end() ? std::nullopt : std::optional(it->second);
+    });
+    if (!release_inputs(node_, inputs, options_.timeout, stop_)) return;
+    const bool joiners = k > 1 && !admitted.empty();  // tick 1 admits the start-up set
+    const auto own_before = joiners ? own_counts(node_) : std::map<std::string, std::uint64_t>{};
     loops_.run_due(t);
 
-    std::map<std::string, std::uint64_t> counts = totals;
-    for (const auto& [topic, n] : own_counts(node_)) counts[topic] += n;
     msg::Clock clock;
     clock.stamp_ns(static_cast<std::uint64_t>(t));
-    fill(clock.counts(), counts, 32);
+    fill(clock.counts(), totals_, 32);
+    fill_own_counts(clock.counts(), node_, 32);
     for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
-    if (k > 1 && !admitted.empty()) fill_join(clock, admitted, own_before);  // tick 1 admits the start-up set
+    if (joiners) fill_join(clock, admitted, own_before);
     if (!clock_pub_->publish(clock)) {  // seq = k - 1
       throw LockstepError("lockstep: could not publish the tick " + std::to_string(k) + " (writer history full?)");
     }
@@ -543,9 +556,10 @@ void LockstepMaster::spin() {
               if (d.stamp_ns() == 0) return keep_hello(d);
               if (d.stamp_ns() != static_cast<std::uint64_t>(t)) return;
               const std::string name = d.participant().to_string();
-              if (!live_.count(name)) return;
+              const auto live = live_.find(name);
+              if (live == live_.end()) return;
               acked.insert(name);
-              live_[name] = to_map(d.counts());
+              for (const auto& c : d.counts()) set_count(live->second, c.topic().to_string(), c.published());
               stop_requested = stop_requested || d.request_stop();
               for (const auto& n : d.leaving()) leaving.push_back(n.to_string());
               for (const auto& n : d.joining()) announced_.push_back(n.to_string());
@@ -572,10 +586,7 @@ void LockstepMaster::spin() {
                           (missing.empty() ? std::string() : "; silent: " + missing));
     }
     for (const auto& name : leaving) {
-      const auto it = live_.find(name);
-      if (it == live_.end()) continue;
-      for (const auto& [topic, n] : it->second) departed_[topic] += n;
-      live_.erase(it);
+      live_.erase(name);  // its counts stay in the totals
     }
     if (stop_requested || (end_ns_ > 0 && t >= end_ns_)) break;
     admitted = announced_.empty() ? std::vector<std::string>{} : admit_joiners();

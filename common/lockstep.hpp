@@ -54,11 +54,21 @@ class LockstepLoops {
   std::vector<Loop> loops_;
 };
 
-/// Waits until every reader of node has received counts[topic] samples (topics absent from
-/// counts and the clock topics themselves are released as they come), then releases them.
+/// One reader's share of a tick: the samples it releases (none: every one as it arrives).
+struct TickInput {
+  GatedReader* reader;
+  std::optional<std::uint64_t> count;
+};
+/// The inputs of a tick for every reader of node but the clock's own, with the count
+/// count_of(topic) gives its topic. A vector rather than a map by topic: every follower builds
+/// one per tick, and composed in one process the maps took about a tenth of the tick.
+std::vector<TickInput> tick_inputs(const Node& node,
+                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of);
+
+/// Waits until every reader in inputs has received its count, then releases those samples.
 /// Throws LockstepError naming the topic when a count is not reached within timeout; returns
 /// false (releasing nothing) when stop is set meanwhile.
-bool release_inputs(Node& node, const std::map<std::string, std::uint64_t>& counts, std::chrono::nanoseconds timeout,
+bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chrono::nanoseconds timeout,
                     const std::atomic<bool>& stop);
 
 /// What master and follower share: loops in sim time, the stop flag and the current tick.
@@ -108,10 +118,10 @@ class LockstepFollower final : public LockstepExecutor {
   /// already and leaves the rest to spin(): no thread switch per tick where the inputs came
   /// first, as they always do when every participant shares one process.
   void pump(bool on_listener);
-  std::map<std::string, std::uint64_t> counts_of(const msg::Clock& tick) const;
+  std::vector<TickInput> inputs_of(const msg::Clock& tick) const;
   void join(const msg::Clock& tick);
   /// Releases the tick's inputs and runs the loops due; false when stopped meanwhile.
-  bool run(const msg::Clock& tick, const std::map<std::string, std::uint64_t>& counts);
+  bool run(const msg::Clock& tick, const std::vector<TickInput>& inputs);
   /// Ends the participants due to leave and acknowledges the tick.
   void finish(const msg::Clock& tick);
   void wait_for_ack(const std::string& participant, std::uint64_t stamp_ns);
@@ -121,7 +131,7 @@ class LockstepFollower final : public LockstepExecutor {
   std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;  // observe_acks only
   std::mutex acks_mutex_;
   std::map<std::string, std::uint64_t> acked_;  // participant -> newest tick stamp it acknowledged
-  std::map<std::string, std::uint64_t> join_offsets_;  // topic -> samples published before this node joined
+  std::map<std::string, std::uint64_t> join_offsets_;  // topic -> samples published before this node joined (non-zero only)
   std::vector<std::pair<std::string, std::function<void()>>> ending_;
   std::vector<std::string> joining_;
   std::mutex step_mutex_;            // one pump() at a time: spin() or the clock's listener
@@ -163,8 +173,8 @@ class LockstepMaster final : public LockstepExecutor {
   /// with `own`).
   using Writers = std::map<std::string, std::vector<std::pair<std::string, std::uint64_t>>>;
   Writers live_writers(const std::map<std::string, std::uint64_t>& own) const;
-  /// Per topic, samples published so far by followers, present and departed.
-  std::map<std::string, std::uint64_t> follower_totals() const;
+  /// A follower's count for topic is now n (in `counts`, its entry in live_), and so are the totals.
+  void set_count(std::map<std::string, std::uint64_t>& counts, const std::string& topic, std::uint64_t n);
   /// What a participant joining before this tick's own samples needs (Clock join fields).
   void fill_join(msg::Clock& clock, const std::vector<std::string>& joiners,
                  const std::map<std::string, std::uint64_t>& own_before) const;
@@ -175,7 +185,7 @@ class LockstepMaster final : public LockstepExecutor {
   std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;
   std::map<std::string, Hello> hellos_;                            // newest hello per participant
   std::map<std::string, std::map<std::string, std::uint64_t>> live_;  // follower -> its published counts
-  std::map<std::string, std::uint64_t> departed_;                  // topic -> counts of followers that left
+  std::map<std::string, std::uint64_t> totals_;  // topic -> samples published so far by followers, present and departed
   std::vector<std::string> announced_;                             // started, not yet admitted
 };
 
