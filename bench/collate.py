@@ -203,7 +203,8 @@ def run_info(prefix):
 
 
 MODES = (("rt", "periodic"), ("rt_event", "event"), ("rt_fifo", "periodic, SCHED_FIFO"),
-         ("rt_event_fifo", "event, SCHED_FIFO"), ("rt_event_fifo_pinned", "event, SCHED_FIFO, one CPU"))
+         ("rt_event_fifo", "event, SCHED_FIFO"), ("rt_event_fifo_pinned", "event, SCHED_FIFO, one CPU"),
+         ("rt_event_chain", "event, SCHED_FIFO chain"), ("rt_event_chain_pinned", "event, SCHED_FIFO chain, one CPU"))
 runs = {mode: run_info(prefix) for prefix, mode in MODES if os.path.exists(os.path.join(work, f"{prefix}.rc"))}
 
 
@@ -235,13 +236,15 @@ outcomes = ", ".join(f"{mode}: outcome {r[0].get('outcome', 'n/a')}, launcher ex
 P("")
 P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
-P("The same scenario up to five times in this run: **periodic** (each process polls its newest inputs at its own "
+P("The same scenario up to seven times in this run: **periodic** (each process polls its newest inputs at its own "
   "rate), **event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
   "estimator runs on each IMU or mocap sample and publishes for both, guidance on each estimate, attitude on each "
   "estimate and each setpoint, each run inline on the DDS listener thread that delivered the sample) and both again "
   "with `--rt-priority 50` (**SCHED_FIFO**: every component but the recorder; only where the machine allows it), "
   "and event-driven under SCHED_FIFO once more with `--cpus <last CPU>` (**one CPU**: every component but the "
-  "recorder on that CPU, the recorder free to use the others). Mocap and plant are periodic in all. The aim "
+  "recorder on that CPU, the recorder free to use the others), and event-driven twice more, on both CPUs and on one, "
+  "with `--rt-priority 50 --rt-chain` (**SCHED_FIFO chain**: plant and mocap at 50, estimator 51, guidance 52, "
+  "attitude 53, so that each stage preempts the ones upstream of it). Mocap and plant are periodic in all. The aim "
   "figure is the software latency, from the write of a mocap sample by the mocap process to the write of the first "
   "motor command that used it, both taken from the DDS source times in the recording; the rows above it add the "
   "simulated Optitrack link (latency 10 ms + up to 2 ms jitter) and the 120 Hz sample age.")
@@ -284,7 +287,8 @@ for mode, (m, rc, procs, probe) in runs.items():
             lu = tm["latency_us"]
             P(f"| hop `{t}` publish -> recorder (us) at {fmt(tm.get('rate_hz'))} Hz | {mode} | {fmt(lu.get('p50'))} | "
               f"{fmt(lu.get('p99'))} | {fmt(lu.get('max'))} | | | |")
-for mode in ("event", "event, SCHED_FIFO", "event, SCHED_FIFO, one CPU"):
+for mode in ("event", "event, SCHED_FIFO", "event, SCHED_FIFO, one CPU", "event, SCHED_FIFO chain",
+             "event, SCHED_FIFO chain, one CPU"):
     if mode not in runs:
         continue
     full = runs[mode][0].get("e2e_latency_us", {})

@@ -1,6 +1,7 @@
 // The launcher as a user runs it: Ctrl-C and a crashing component both end the run with every
 // process gone and a run directory that says what happened; --compose runs every component on a
-// thread of the launcher, faults that stop and start one included.
+// thread of the launcher, faults that stop and start one included; --rt-chain gives each stage
+// of the pipeline its own priority.
 #include "common/dds_node.hpp"
 #include "common/process.hpp"
 #include "common/shm_segments.hpp"
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -247,6 +249,54 @@ TEST(Launch, ComposeRefusesRealTime) {
   const std::string log = read_file(dir / "launch.log");
   EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
   EXPECT_NE(log.find("--compose runs lockstep only; a real-time run needs processes"), std::string::npos) << log;
+}
+
+// Whether a component's log says it asked for SCHED_FIFO at priority p: granted, or refused
+// where the machine allows no real-time scheduling (the component runs on and says why).
+bool asked_for_priority(const std::string& log, int p) {
+  return log.find("SCHED_FIFO priority " + std::to_string(p) + "\n") != std::string::npos ||
+         log.find("--rt-priority " + std::to_string(p) + ":") != std::string::npos;
+}
+
+TEST(Launch, RtChainRaisesEachStageAboveTheOneUpstream) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_rt_chain";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Priority 1 and lockstep: short, and below every real-time thread a parallel test may have.
+  ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
+                  std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml", "--lockstep", "--quiet",
+                  "--domain", "76", "--rt-priority", "1", "--rt-chain", "--out", (dir / "run").string()},
+                 {}, (dir / "launch.log").string());
+  ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 120s));
+  const ExitStatus s = *p.poll();
+  EXPECT_TRUE(s.exited && s.code == 0) << s.describe() << "\n" << read_file(dir / "launch.log");
+  const std::map<std::string, int> expected = {{"plant", 1}, {"mocap", 1}, {"estimator", 2}, {"guidance", 3},
+                                               {"attitude", 4}};
+  for (const auto& [name, prio] : expected) {
+    const std::string log = read_file(dir / "run" / "logs" / (name + ".log"));
+    EXPECT_TRUE(asked_for_priority(log, prio)) << name << " should run at " << prio << ":\n" << log;
+  }
+  const std::string recorder = read_file(dir / "run" / "logs" / "recorder.log");
+  EXPECT_EQ(recorder.find("SCHED_FIFO"), std::string::npos) << "the recorder stays under the default scheduler";
+  EXPECT_EQ(recorder.find("--rt-priority"), std::string::npos) << recorder;
+}
+
+TEST(Launch, RtChainNeedsRoomForItsStages) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_rt_chain_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::vector<std::string>& prio : {std::vector<std::string>{}, {"--rt-priority", "97"}}) {
+    std::vector<std::string> argv = {std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
+                                     std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml",
+                                     "--rt-chain", "--quiet", "--out", (dir / "run").string()};
+    argv.insert(argv.end(), prio.begin(), prio.end());
+    ChildProcess p(argv, {}, (dir / "launch.log").string());
+    ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
+    const ExitStatus s = *p.poll();
+    const std::string log = read_file(dir / "launch.log");
+    EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
+    EXPECT_NE(log.find("--rt-chain needs --rt-priority N with N in [1, 96]"), std::string::npos) << log;
+  }
 }
 
 }  // namespace

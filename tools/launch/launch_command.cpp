@@ -24,6 +24,9 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--rt-priority", o->rt_priority,
                   "SCHED_FIFO priority (1-99) for every component but the recorder; 0: the default scheduler")
       ->check(CLI::Range(0, 99));
+  cmd->add_flag("--rt-chain", o->rt_chain,
+                "with --rt-priority N: plant and mocap at N, estimator N+1, guidance N+2, attitude N+3, so that "
+                "each stage preempts the ones upstream of it");
   cmd->add_option("--cpus", o->cpus, "CPU list (1, 0,2-3) for every component but the recorder; default: any")
       ->check(cpu_list_error);
   cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")

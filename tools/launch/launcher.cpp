@@ -37,6 +37,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// --rt-chain: a component's place in the pipeline from the sensors to the motors. On one CPU
+// under SCHED_FIFO, a stage that preempts the one upstream of it takes a sample through the
+// chain without waiting behind older work (bench/README.md has the measurements).
+constexpr int kLastStage = 3;
+int pipeline_stage(const std::string& executable) {
+  if (executable == "estimator") return 1;
+  if (executable == "guidance") return 2;
+  if (executable == "attitude") return kLastStage;
+  return 0;  // plant and mocap: the simulated world
+}
+
 std::string timestamp() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -179,7 +190,10 @@ std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
   // The recorder stays under the default scheduler and free to use any CPU: it reads every
   // topic, and at real-time priority a backlog of its own could take the CPU from the loops.
   if (c.executable != "recorder") {
-    if (o_.rt_priority > 0) a.insert(a.end(), {"--rt-priority", std::to_string(o_.rt_priority)});
+    if (o_.rt_priority > 0) {
+      const int p = o_.rt_priority + (o_.rt_chain ? pipeline_stage(c.executable) : 0);
+      a.insert(a.end(), {"--rt-priority", std::to_string(p)});
+    }
     if (!o_.cpus.empty()) a.insert(a.end(), {"--cpus", o_.cpus});
   }
   if (lockstep_) {
@@ -515,6 +529,11 @@ int Launcher::run() {
     const std::string comp = kv.substr(0, dot);
     if (!s_.find(comp)) throw params::ParamError("--set '" + kv + "': the scenario has no component '" + comp + "'");
     cli_sets_[comp].push_back(kv.substr(dot + 1));
+  }
+  if (o_.rt_chain && !(o_.rt_priority >= 1 && o_.rt_priority <= 99 - kLastStage)) {
+    throw params::ParamError("--rt-chain needs --rt-priority N with N in [1, " + std::to_string(99 - kLastStage) +
+                             "] (attitude runs at N+" + std::to_string(kLastStage) + "); got " +
+                             std::to_string(o_.rt_priority));
   }
   if (o_.compose) {
     // Fast DDS 2.9 between participants of one process, in real time: delivering discovery and

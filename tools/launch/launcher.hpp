@@ -18,6 +18,7 @@ struct LaunchOptions {
   bool quiet = false;                    // no progress line
   double lockstep_timeout_s = 10.0;      // s of wall time a lockstep tick may take before it is an error
   int rt_priority = 0;                   // SCHED_FIFO priority for every component but the recorder (0: off)
+  bool rt_chain = false;                 // rt_priority for plant and mocap, one more per stage downstream
   std::string cpus;                      // CPU list for every component but the recorder (empty: any)
   bool compose = false;                  // components on threads of the launcher, not processes
 };
