@@ -482,7 +482,7 @@ LockstepMaster::Writers LockstepMaster::live_writers(const std::map<std::string,
 
 void LockstepMaster::set_count(std::map<std::string, std::uint64_t>& counts, const std::string& topic, std::uint64_t n) {
   auto& was = counts[topic];
-  totals_[topic] += n - was;  // a count only grows
+  totals_[topic] += n - was;  // unsigned arithmetic: right for a count that fell, too
   was = n;
 }
 
