@@ -59,13 +59,21 @@ class RecorderNode {
   }
   ~RecorderNode() {
     readers_.clear();
-    flush();
     {
       std::lock_guard lock(batches_mutex_);
+      hand_over();
       closing_ = true;
     }
     batches_cv_.notify_one();
     writer_.join();
+    // Not rethrown: a destructor that throws ends the process. What the loop did not see is said here.
+    if (failure_) {
+      try {
+        std::rethrow_exception(failure_);
+      } catch (const std::exception& e) {
+        ctx_.log->error("recording stopped after {} samples: {}", written_, e.what());
+      }
+    }
     ctx_.log->info("recorded {} samples", written_);
   }
 
@@ -85,19 +93,23 @@ class RecorderNode {
   // The loop only hands the buffered samples over; SQLite takes them on a thread of its own, so
   // that a lockstep tick (or a real-time loop) does not wait for the disk.
   void flush() {
+    {
+      std::lock_guard lock(batches_mutex_);
+      // A write that failed ends the component from its loop, as it did when the loop wrote.
+      if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+      hand_over();
+    }
+    batches_cv_.notify_one();
+  }
+
+  // Moves the buffered samples to the writer's queue; under batches_mutex_.
+  void hand_over() {
     std::vector<RawSample> out;
     {
       std::lock_guard lock(mutex_);
       out.swap(buffer_);
     }
-    {
-      std::lock_guard lock(batches_mutex_);
-      // A write that failed ends the component from its loop, as it did when the loop wrote.
-      if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
-      if (out.empty()) return;
-      batches_.push_back(std::move(out));
-    }
-    batches_cv_.notify_one();
+    if (!out.empty()) batches_.push_back(std::move(out));
   }
 
   void write_batches() {

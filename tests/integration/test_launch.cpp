@@ -72,6 +72,19 @@ bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
   return pred();
 }
 
+std::string read_file(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// An empty directory of its own for one test's files.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 nlohmann::json read_metrics(const std::string& dir) {
   std::ifstream f(dir + "/metrics.json");
   return nlohmann::json::parse(f, nullptr, false);
@@ -148,30 +161,21 @@ TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
   for (int id = 0; id <= kMaxParticipantId; ++id) left += remove_data_sharing_segments(guidance, id);
   EXPECT_EQ(left, 0u) << "data-sharing segments of the crashed guidance were left in /dev/shm";
   // What the launcher printed shows the end of the crashed component's log.
-  std::ifstream printed(r.out + ".log");
-  const std::string text((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());
+  const std::string text = read_file(r.out + ".log");
   EXPECT_NE(text.find("lines of logs/guidance.out:\n  | "), std::string::npos) << text;
 }
 
 TEST(Launch, ScenarioTransportMustBeShmOrUdp) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_transport";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_transport");
   const std::string scenario = (dir / "bad.yaml").string();
   std::ofstream(scenario) << "flightplan: flightplans/forward.yaml\ncomponents:\n  plant: {transport: tcp}\n";
   ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--quiet", "--out", (dir / "run").string()},
                  {}, (dir / "launch.log").string());
   ASSERT_TRUE(wait_for([&] { return p.poll().has_value(); }, 30s));
   const ExitStatus s = *p.poll();
-  std::ifstream f(dir / "launch.log");
-  const std::string log((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string log = read_file(dir / "launch.log");
   EXPECT_TRUE(s.exited && s.code == 2) << s.describe() << "\n" << log;
   EXPECT_NE(log.find("key 'transport': value 'tcp' is not allowed; allowed: shm, udp"), std::string::npos) << log;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
 
 // A copy of the failover scenario whose primary guidance is restarted (stopped, then started
@@ -188,9 +192,7 @@ std::string restart_scenario(const fs::path& dir, const std::string& faults) {
 }
 
 TEST(Launch, ComposedRunIsOneProcessAndStopsAndStartsComponents) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_compose");
   const std::string scenario = restart_scenario(dir, "  - {at_s: 2.5, restart: guidance}\n");
   const std::string out = (dir / "run").string();
   ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--compose", "--quiet", "--domain",
@@ -221,9 +223,7 @@ TEST(Launch, ComposedRunIsOneProcessAndStopsAndStartsComponents) {
 }
 
 TEST(Launch, ComposeRefusesAKillFault) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose_kill";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_compose_kill");
   const std::string scenario = restart_scenario(dir, "  - {at_s: 2.5, kill: guidance}\n");
   ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch", scenario, "--compose", "--quiet", "--out",
                   (dir / "run").string()},
@@ -237,9 +237,7 @@ TEST(Launch, ComposeRefusesAKillFault) {
 }
 
 TEST(Launch, ComposeRefusesRealTime) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_compose_realtime";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_compose_realtime");
   ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
                   std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml", "--realtime", "--compose",
                   "--quiet", "--out", (dir / "run").string()},
@@ -259,9 +257,7 @@ bool asked_for_priority(const std::string& log, int p) {
 }
 
 TEST(Launch, RtChainRaisesEachStageAboveTheOneUpstream) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_rt_chain";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_rt_chain");
   // Priority 1 and lockstep: short, and below every real-time thread a parallel test may have.
   ChildProcess p({std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
                   std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml", "--lockstep", "--quiet",
@@ -282,9 +278,7 @@ TEST(Launch, RtChainRaisesEachStageAboveTheOneUpstream) {
 }
 
 TEST(Launch, RtChainNeedsRoomForItsStages) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "swiftlet_launch_rt_chain_bad";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("swiftlet_launch_rt_chain_bad");
   for (const std::vector<std::string>& prio : {std::vector<std::string>{}, {"--rt-priority", "97"}}) {
     std::vector<std::string> argv = {std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
                                      std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/forward.yaml",

@@ -7,7 +7,6 @@
 #include "common/process.hpp"
 #include "components/entries.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -35,7 +34,7 @@ class HostedComponent {
   /// What SIGTERM is to a process: its executor stops, the thread winds down.
   void request_stop() { hosted_.stop.request(); }
   /// request_stop(), then waits until it has ended. A thread cannot be killed: past grace it
-  /// waits on, and the status says it took longer.
+  /// says so on stderr and waits on.
   ExitStatus terminate(std::chrono::milliseconds grace = std::chrono::milliseconds(1500));
 
  private:
