@@ -17,3 +17,7 @@ add_subdirectory(integration)
 add_subdirectory(mocap)
 add_subdirectory(estimator)
 add_subdirectory(report)
+
+# ./swiftlet's install step against stand-ins for dpkg-query, apt-get, apt-cache, id and sudo.
+add_test(NAME install.stand_ins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_SOURCE_DIR}/swiftlet)
+set_tests_properties(install.stand_ins PROPERTIES LABELS unit TIMEOUT 60)
