@@ -1,4 +1,4 @@
-// One full solve (critical + lateral axis) with the production solver and with the seed's
+// One full solve (critical + lateral axis) with the production solver and with the thesis's
 // bisection (Algorithm 1, the baseline), one compensated solve, and one PID update.
 // Counter "evaluations": closed-form model evaluations per solve.
 
@@ -11,7 +11,7 @@ namespace {
 
 using namespace swiftlet::guidance;
 
-// A forward-sideways leg of the seed's Fig. 1 (10 m ahead, 5 m right), mid-flight.
+// A forward-sideways leg of the thesis's Fig. 1 (10 m ahead, 5 m right), mid-flight.
 LegState leg() {
   LegState l;
   l.p_BT_L = {10.0, 2.0};

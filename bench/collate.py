@@ -15,7 +15,7 @@ import subprocess
 import sys
 
 work, out_path, command, rt_scenario, ls_scenario = sys.argv[1:6]
-BUDGET_NS = 1.95e6  # 512 Hz loop period (1/512 s = 1.953 ms), the seed's budget for one solve
+BUDGET_NS = 1.95e6  # 512 Hz loop period (1/512 s = 1.953 ms), the thesis's budget for one solve
 
 
 def load(name, default=None):

@@ -1,5 +1,5 @@
 #pragma once
-// Lockstep clock (ARCHITECTURE.md, Clock modes). The plant is the master: per tick it runs its
+// Lockstep clock (docs/architecture.md, Lockstep). The plant is the master: per tick it runs its
 // own loops, publishes Clock(t) with the per-topic count of every sample published so far by
 // all participants, and waits for StepDone(t) from each follower. A follower, on Clock(t),
 // waits until its readers have received those counts, releases exactly those samples to the

@@ -54,7 +54,7 @@ SWIFTLET_TYPE_SUPPORT(ParamReply)
 #undef SWIFTLET_TYPE_SUPPORT
 #undef SWIFTLET_TYPE_SUPPORT_AS
 
-/// The topic names of ARCHITECTURE.md, in one place.
+/// The topic names of docs/architecture.md (Topics), in one place.
 namespace topics {
 inline constexpr const char* kTruth = "sim/truth";
 inline constexpr const char* kImu = "sensors/imu";

@@ -3,7 +3,7 @@
 
 namespace swiftlet::tools {
 
-/// `swiftlet compare DIR... [--html FILE] [--expect "A.METRIC < B.METRIC"]...`: the seed's
+/// `swiftlet compare DIR... [--html FILE] [--expect "A.METRIC < B.METRIC"]...`: the thesis's
 /// Table III over runs (tools/report/compare.hpp); exit code 1 when an expectation fails.
 void add_compare_command(CLI::App& app);
 

@@ -50,7 +50,7 @@ std::string timestamp() {
 }
 
 // The default demo: the rectangle circuit in real time with bang-bang, then with PID, and the
-// seed's Table III comparison of the two.
+// thesis's Table III comparison of the two.
 int run_rectangle_demo(const DemoOptions& o) {
   const std::string out = o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir;
   std::vector<std::string> dirs;

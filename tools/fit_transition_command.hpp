@@ -4,7 +4,7 @@
 namespace swiftlet::tools {
 
 /// `swiftlet fit-transition RUN_DIR...`: least-squares fit of the transition-loss models
-/// (seed Part I section VI-B) to RUN_DIR/transitions.csv, written as the YAML of
+/// (thesis Part I section VI-B) to RUN_DIR/transitions.csv, written as the YAML of
 /// guidance.compensation; `--generate OUT_DIR` first flies seeded in-process legs to make one.
 void add_fit_transition_command(CLI::App& app);
 

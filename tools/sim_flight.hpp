@@ -73,7 +73,7 @@ class SimFlight {
   std::int64_t ticks_ = 0;
 };
 
-/// The seed's Table III metrics of one leg from p_start_WB to target (a straight line in 3-D).
+/// The thesis's Table III metrics of one leg from p_start_WB to target (a straight line in 3-D).
 struct LegMetrics {
   double arrival_s = std::numeric_limits<double>::quiet_NaN();  // s, first crossing of the plane
                                                                 // through the target, normal to the leg

@@ -68,7 +68,7 @@ std::int64_t monotonic_ns() {
       .count();
 }
 
-// Stamps are CLOCK_REALTIME in real time (ARCHITECTURE.md, conventions).
+// Stamps are CLOCK_REALTIME in real time (docs/architecture.md, Messages).
 std::int64_t realtime_ns() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);

@@ -63,7 +63,7 @@ LinearFit fit_linear(const std::vector<double>& speed_mps, const std::vector<dou
     regressors(i, 1) = rotation_rad[static_cast<std::size_t>(i)];
     y(i) = value[static_cast<std::size_t>(i)];
   }
-  // Keep the speed before the angle: the seed's flights varied the speed, not the max tilt.
+  // Keep the speed before the angle: the thesis's flights varied the speed, not the max tilt.
   std::vector<int> used;
   for (int j : {0, 1}) {
     std::vector<int> trial = used;

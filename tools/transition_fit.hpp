@@ -1,5 +1,5 @@
 #pragma once
-// Least-squares fit of the transition-loss models (seed Part I section VI-B, Table II): for each
+// Least-squares fit of the transition-loss models (thesis Part I section VI-B, Table II): for each
 // of pitch forward, pitch backward and roll, dt, dy (dp) and dv as linear functions of the
 // speed at the switch and the total rotation angle, written as YAML in the key layout of
 // guidance.compensation (swiftlet::guidance::TransitionCompensationParams).
@@ -41,7 +41,7 @@ struct TransitionFit {
 /// and when a coefficient falls outside what guidance.compensation accepts.
 TransitionFit fit_transitions(const std::vector<TransitionSample>& samples);
 
-/// The seed's Table II: RMSE of each estimator (and the coefficients), as text.
+/// The thesis's Table II: RMSE of each estimator (and the coefficients), as text.
 std::string rmse_table(const TransitionFit& fit);
 
 /// YAML with top-level keys pitch_forward, pitch_backward, roll (the content of

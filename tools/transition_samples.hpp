@@ -1,5 +1,5 @@
 #pragma once
-// Transition-loss samples (seed Part I sections V and VI-B): what one accelerate -> brake switch
+// Transition-loss samples (thesis Part I sections V and VI-B): what one accelerate -> brake switch
 // of a real (here: simulated) flight cost, measured against the instantaneous switch the path
 // prediction assumes; the file format that holds them (RUN_DIR/transitions.csv); and the seeded
 // in-process flights that produce them until recordings arrive.
@@ -9,7 +9,7 @@
 // at full thrust from (y_s, v_s) at the switch time t_s; with the losses it brakes from
 // (y_s + dy, v_s + dv) at t_s + dt. So for each switch:
 //   dt = t_e - t_s, where t_e is when the measured critical-axis tilt has completed
-//        kRotationDoneFraction of the rotation (the seed: "the time it takes to switch from one
+//        kRotationDoneFraction of the rotation (the thesis: "the time it takes to switch from one
 //        extreme saturation angle to the other");
 //   (y_e, v_e) = the state at t_e of the full-brake model segment that passes through the real
 //        state kSettleWindowS later (the model, (1a)/(1b), propagated backward), so that the
@@ -42,7 +42,7 @@ struct TransitionSample {
   double switch_speed_mps = 0.0;  // m/s, toward the target along the critical axis, at the switch
   double rotation_rad = 0.0;      // rad, accelerate angle + brake angle
   double dt_s = 0.0;              // s, transition time
-  double dp_m = 0.0;              // m, distance moved toward the target (the seed's dy)
+  double dp_m = 0.0;              // m, distance moved toward the target (the thesis's dy)
   double dv_mps = 0.0;            // m/s, change of speed toward the target
 };
 
@@ -66,7 +66,7 @@ struct TransitionFlightPlan {
   double min_length_m = 3.0;         // m, leg length range
   double max_length_m = 10.0;        // m
   double max_offset_m = 0.5;         // m, |cross-track offset| of the target
-  double min_tilt_deg = 20.0;        // deg, max tilt range (the seed's indoor flights: 25-35)
+  double min_tilt_deg = 20.0;        // deg, max tilt range (the thesis's indoor flights: 25-35)
   double max_tilt_deg = 40.0;        // deg
   double max_desired_speed_mps = 2.5;  // m/s; half the legs end in rest, the rest pass at up to this
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Position and velocity by the seed's complementary filter (thesis part I, section VI-A, eq. 4),
+// Position and velocity by the thesis's complementary filter (Part I, section VI-A, eq. 4),
 // attitude by AttitudeFilter.
 //
 // Model, eq. 4a, read as the hover-thrust model of eq. 1: the thrust along -z_B is assumed to

@@ -27,7 +27,7 @@ struct AttitudeFilterParams {
   }
 };
 
-/// The seed's complementary filter (eq. 4) for position and velocity.
+/// The thesis's complementary filter (eq. 4) for position and velocity.
 struct ComplementaryParams {
   double alpha_position = 0.8;      // -, eq. 4c weight of the prediction per mocap sample
   double alpha_velocity = 0.85;     // -, eq. 4b weight of the prediction per mocap sample

@@ -24,7 +24,7 @@ struct MocapInput {
   bool tracked = true;                                       // false: the mocap system lost the body
 };
 
-/// The vehicle constants of the path model (seed eq. 1 and 4a).
+/// The vehicle constants of the path model (thesis eq. 1 and 4a).
 struct VehicleModel {
   double mass_kg = 0.452;               // kg
   double drag_coefficient_kgps = 0.57;  // kg/s, F = -Cd v

@@ -1,4 +1,4 @@
-# The guidance algorithms (seed Part I section III, Part III 4.2): Eigen and the standard
+# The guidance algorithms (thesis Part I section III, Part III 4.2): Eigen and the standard
 # library only, no DDS. The node links this library.
 add_library(swiftlet_guidance STATIC
   bangbang.cpp

@@ -1,6 +1,6 @@
 #pragma once
 // Altitude hold: PID on the NED altitude with the feedforward W / (cos(theta) cos(phi)) of the
-// seed (Part I section IV-A), so that the prediction's perfect-altitude assumption holds while
+// thesis (Part I section IV-A), so that the prediction's perfect-altitude assumption holds while
 // the vehicle tilts. Also the thrust-limited tilt envelope both controllers command within.
 
 #include <algorithm>

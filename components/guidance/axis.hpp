@@ -1,5 +1,5 @@
 #pragma once
-// The critical axis: the leg-frame axis with the larger position error (seed Part I section III),
+// The critical axis: the leg-frame axis with the larger position error (thesis Part I section III),
 // with hysteresis so that it does not chatter while the two errors are close.
 
 #include <cmath>

@@ -160,7 +160,7 @@ GuidanceOutput BangBangController::accelerate(const LegState& leg, double t_s, G
   if (switch_now) {
     direction_ = plan.direction;
     if (settings_.compensation) {
-      // Fly the transition blind for its predicted length (seed Part I section V).
+      // Fly the transition blind for its predicted length (thesis Part I section V).
       mode_ = Mode::Transition;
       transition_end_s_ = t_s + std::max(plan.loss.dt(plan.critical.switch_speed_mps), 0.0);
       held_brake_rad_ = -plan.saturation_angle_rad;

@@ -1,5 +1,5 @@
 #pragma once
-// The bang-bang MPC of the seed (Part I section III, Part III 4.2): a bang-bang manoeuvre on
+// The bang-bang MPC of the thesis (Part I section III, Part III 4.2): a bang-bang manoeuvre on
 // the critical axis, a minimum-effort constant angle on the other, re-solved every update.
 
 #include <optional>
@@ -21,7 +21,7 @@ struct LegState {
   Eigen::Vector2d v_WB_L = Eigen::Vector2d::Zero();   // m/s, vehicle velocity in world, in L
   double desired_speed_mps = 0.0;                     // m/s, at the target along the critical axis
   double pitch_rad = 0.0;                             // rad, measured pitch: the 1/cos(theta) coupling
-                                                      // of a roll-critical leg (seed Part III 4.2.1)
+                                                      // of a roll-critical leg (thesis Part III 4.2.1)
 };
 
 enum class SolverKind { ClosedForm, Bisection };

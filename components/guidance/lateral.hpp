@@ -1,7 +1,7 @@
 #pragma once
-// The non-critical axis (seed Part I section III-B b): one constant angle that zeroes the
+// The non-critical axis (thesis Part I section III-B b): one constant angle that zeroes the
 // lateral error at the critical axis' predicted arrival time. Equation (2a) is linear in the
-// acceleration, so tan(angle) has an exact closed form; the bisection is the seed's baseline.
+// acceleration, so tan(angle) has an exact closed form; the bisection is the thesis's baseline.
 
 #include <string>
 #include <string_view>
@@ -42,7 +42,7 @@ std::string validate(const LateralProblem& p);
 /// Exact: a = k (offset - v0 H) / (T - H), H = (1 - e^{-kT}) / k.
 LateralResult solve_lateral(const LateralProblem& p);
 
-/// The seed's baseline: bisection on the angle over [-max, max] until the bracket is below
+/// The thesis's baseline: bisection on the angle over [-max, max] until the bracket is below
 /// angle_tolerance_rad.
 LateralResult solve_lateral_bisection(const LateralProblem& p, double angle_tolerance_rad, int max_iterations = 60);
 

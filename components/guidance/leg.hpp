@@ -1,6 +1,6 @@
 #pragma once
 // Leg bookkeeping shared by the controllers: a new leg starts whenever the target changes,
-// and the leg's heading is frozen at its start (seed: heading fixed during a manoeuvre).
+// and the leg's heading is frozen at its start (thesis: heading fixed during a manoeuvre).
 
 #include <cmath>
 

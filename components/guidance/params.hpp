@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the guidance component. Defaults are the seed's Table I vehicle and the
+// Parameters of the guidance component. Defaults are the thesis's Table I vehicle and the
 // original onboard settings (0.5 m PID handover radius, 10 m/s PID speed limit). Every struct
 // declares its keys once in visit(); common/params.hpp loads and validates them from YAML.
 
@@ -10,7 +10,7 @@ namespace swiftlet::guidance {
 
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-/// The path prediction model: linear drag, perfect altitude hold (seed Part I section III-A).
+/// The path prediction model: linear drag, perfect altitude hold (thesis Part I section III-A).
 struct VehicleParams {
   double mass_kg = 0.452;                // kg
   double drag_coefficient_kgps = 0.57;   // kg/s, F_drag = -Cd v
@@ -50,7 +50,7 @@ struct LinearLossParams {
   }
 };
 
-/// Time, position and speed lost in one kind of attitude transition (seed Part I section V,
+/// Time, position and speed lost in one kind of attitude transition (thesis Part I section V,
 /// section VI-B, Table II); how they are measured: tools/transition_samples.hpp. Without
 /// coefficients a model predicts no loss.
 struct TransitionModelParams {
@@ -66,7 +66,7 @@ struct TransitionModelParams {
   }
 };
 
-/// Used by the bangbang-comp controller variant only. The seed fits its models to flight data
+/// Used by the bangbang-comp controller variant only. The thesis fits its models to flight data
 /// and does not publish the coefficients. These defaults are deploy/params/bebop_transition.yaml,
 /// fitted by `swiftlet fit-transition --generate` (the command is in that file's header) to
 /// in-process flights of deploy/vehicles/bebop.yaml with 20-40 deg max tilt; regenerate both
@@ -91,16 +91,16 @@ struct TransitionCompensationParams {
   }
 };
 
-/// Solver settings. The bisection keys reproduce the seed's Algorithm 1 (the baseline).
+/// Solver settings. The bisection keys reproduce the thesis's Algorithm 1 (the baseline).
 struct SolverParams {
-  std::string solver = "closed-form";     // production solver or the seed's bisection
+  std::string solver = "closed-form";     // production solver or the thesis's bisection
   double position_tolerance_m = 1e-6;     // m, |E| at which a root is accepted
   double time_tolerance_s = 1e-9;         // s, bracket width at which a root is accepted
   int max_iterations = 60;                // -, per solve
   double bisection_initial_guess_s = 5.0;    // s, t1 of Algorithm 1 (doubled while it undershoots)
-  double bisection_time_tolerance_s = 0.01;  // s, the seed's switching-time precision
+  double bisection_time_tolerance_s = 0.01;  // s, the thesis's switching-time precision
   double bisection_position_tolerance_m = 0.0;  // m, E_T of Algorithm 1 (0: stop on time only)
-  double bisection_angle_tolerance_deg = 0.01;  // deg, the seed's lateral-angle precision
+  double bisection_angle_tolerance_deg = 0.01;  // deg, the thesis's lateral-angle precision
 
   template <class V>
   void visit(V& v) {
@@ -133,16 +133,16 @@ struct AltitudeParams {
   }
 };
 
-/// The PID baseline (seed Part I section VI-A): position -> velocity -> acceleration -> attitude,
+/// The PID baseline (thesis Part I section VI-A): position -> velocity -> acceleration -> attitude,
 /// one set of gains for every manoeuvre. Also the handover controller of bang-bang.
 /// The gains were tuned in the plant + INDI closed loop (tests/guidance/test_closed_loop.cpp,
-/// 30 deg max tilt, legs of 2 to 8 m forward and forward-sideways) for what the seed's PID
+/// 30 deg max tilt, legs of 2 to 8 m forward and forward-sideways) for what the thesis's PID
 /// shows in Table III: a high-gain velocity loop that barely overshoots (1-2 cm) and still
 /// arrives. Linearised, e'' + (kp_vel + Cd/m) e' + kp_vel kp_pos e = 0 gives a damping of 0.8;
 /// a stiffer position gain overshoots once braking saturates at the tilt limit.
 struct PidParams {
   double kp_pos_per_s = 3.0;          // 1/s, velocity command per m of position error
-  double max_speed_mps = 10.0;        // m/s, horizontal velocity command limit (seed: 10 m/s)
+  double max_speed_mps = 10.0;        // m/s, horizontal velocity command limit (thesis: 10 m/s)
   double kp_vel_per_s = 5.0;          // 1/s, acceleration per m/s of velocity error
   double ki_vel_per_s2 = 0.5;         // 1/s^2
   double kd_vel = 0.05;               // -, acceleration per m/s^2 of velocity-error rate

@@ -1,5 +1,5 @@
 #pragma once
-// The PID baseline of the seed (Part I section VI-A): position -> velocity (limited) ->
+// The PID baseline of the thesis (Part I section VI-A): position -> velocity (limited) ->
 // acceleration -> attitude, one set of gains for every manoeuvre, the same tilt limits as
 // bang-bang. It also holds rest targets after bang-bang hands over.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The analytical path prediction of the seed (Part I equations (1) and (2), Appendix A):
+// The analytical path prediction of the thesis (Part I equations (1) and (2), Appendix A):
 // along one horizontal axis of the leg frame L, with a constant attitude and perfect altitude
 // hold, m x'' = F - Cd x', where F = W tan(theta) along x and F = W tan(phi) / cos(theta)
 // along y (ZYX Euler angles, Appendix B.2). With a = F / m and k = Cd / m:
@@ -12,7 +12,7 @@
 namespace swiftlet::guidance {
 
 /// Counts closed-form evaluations of the model (one per position, velocity or explicit
-/// time-from-speed evaluation), so a solve can report its cost the way the seed does.
+/// time-from-speed evaluation), so a solve can report its cost the way the thesis does.
 struct ModelEvaluations {
   int count = 0;  // -, closed-form evaluations
   void add(int n = 1) { count += n; }

@@ -1,5 +1,5 @@
 #pragma once
-// The critical-axis solvers: the switching time of the bang-bang manoeuvre (seed Part I
+// The critical-axis solvers: the switching time of the bang-bang manoeuvre (thesis Part I
 // section III-B, Algorithm 1) and the braking re-optimization (Part III 4.2.4).
 //
 // Everything here is one-dimensional and sign-normalised: the axis points from the vehicle
@@ -19,7 +19,7 @@
 
 namespace swiftlet::guidance {
 
-/// Transition losses of one switch (seed Part I section V), linear in the speed toward the
+/// Transition losses of one switch (thesis Part I section V), linear in the speed toward the
 /// target at the switch; the rotation angle is already applied.
 struct TransitionLoss {
   double dt0_s = 0.0;         // s, time lost at zero speed
@@ -69,7 +69,7 @@ std::string validate(const SwitchProblem& p);
 
 /// E(ts) (m) and, when asked, the predicted arrival time (s) and switch speed (m/s). Costs 4
 /// evaluations: position and velocity at the switch, time to the desired speed and position
-/// there (the seed's count per iteration).
+/// there (the thesis's count per iteration).
 double switch_error(const SwitchProblem& p, double ts_s, ModelEvaluations& n, double* arrival_s = nullptr,
                     double* switch_speed_mps = nullptr);
 
@@ -80,8 +80,8 @@ struct BisectionSettings {
   int max_iterations = 60;              // -, bisection steps
 };
 
-/// The seed's Algorithm 1: bisection on the switching time between t0 = 0 and t1 = the initial
-/// guess. t1 is doubled while E(t1) < 0 (the seed leaves a too-short guess open). The baseline.
+/// The thesis's Algorithm 1: bisection on the switching time between t0 = 0 and t1 = the initial
+/// guess. t1 is doubled while E(t1) < 0 (the thesis leaves a too-short guess open). The baseline.
 SwitchResult solve_switch_bisection(const SwitchProblem& p, const BisectionSettings& s = {});
 
 struct RootSettings {

@@ -1,5 +1,5 @@
 #pragma once
-// Transition compensation (seed Part I sections V and VI-B): the time, distance and speed lost
+// Transition compensation (thesis Part I sections V and VI-B): the time, distance and speed lost
 // while the vehicle rotates from the accelerating to the braking attitude, one linear model
 // each for pitch forward, pitch backward and roll.
 

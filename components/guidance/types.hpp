@@ -1,6 +1,6 @@
 #pragma once
 // What the guidance controllers read and write: GuidanceState in, Target in, GuidanceOutput
-// (attitude setpoint, collective thrust and the status the seed plots) out.
+// (attitude setpoint, collective thrust and the status the thesis plots) out.
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -78,7 +78,7 @@ struct Target {
   }
 };
 
-/// What the seed plots (Fig. 2, 5, 15), published on guidance/status.
+/// What the thesis plots (Fig. 2, 5, 15), published on guidance/status.
 struct GuidanceStatus {
   Mode mode = Mode::Hold;
   Reason reason = Reason::InvalidState;

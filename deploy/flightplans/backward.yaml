@@ -1,4 +1,4 @@
-# Seed Table III "Backward": rest to rest, 2.5 m behind the nose (heading stays north).
+# Thesis Table III "Backward": rest to rest, 2.5 m behind the nose (heading stays north).
 id: 2
 waypoints:
   - {name: take-off, p_W: [0, 0, -1], speed_mps: 0, acceptance_radius_m: 0.15, heading_deg: 0, controller: pid}

@@ -1,4 +1,4 @@
-# Seed Table III "Forward-Sideways": rest to rest, 2.5 m forward and 1.5 m to the right.
+# Thesis Table III "Forward-Sideways": rest to rest, 2.5 m forward and 1.5 m to the right.
 id: 4
 waypoints:
   - {name: take-off, p_W: [0, 0, -1], speed_mps: 0, acceptance_radius_m: 0.15, heading_deg: 0, controller: pid}

@@ -1,4 +1,4 @@
-# Seed Table III "Forward-Up": rest to rest, 2.5 m forward while climbing 1 m.
+# Thesis Table III "Forward-Up": rest to rest, 2.5 m forward while climbing 1 m.
 id: 5
 waypoints:
   - {name: take-off, p_W: [0, 0, -1], speed_mps: 0, acceptance_radius_m: 0.15, heading_deg: 0, controller: pid}

@@ -1,4 +1,4 @@
-# Estimator process (swiftlet_estimator): the seed's complementary filter (thesis part I, VI-A,
+# Estimator process (swiftlet_estimator): the thesis's complementary filter (Part I, VI-A,
 # eq. 4) for position and velocity; roll and pitch from the IMU, heading from mocap. Every key
 # with its default. Tuning: tests/estimator/test_flight.cpp (prints the RMS figures).
 

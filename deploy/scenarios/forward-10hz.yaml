@@ -1,4 +1,4 @@
-# The forward primitive with 10 Hz mocap (the seed's reduced-feedback flights).
+# The forward primitive with 10 Hz mocap (the thesis's reduced-feedback flights).
 description: forward rest to rest with 10 Hz mocap
 flightplan: flightplans/forward.yaml
 controller: bangbang

@@ -1,4 +1,4 @@
-# Seed Table III motion primitive "forward": rest to rest over about 2.5 m at a 30 deg saturation
+# Thesis Table III motion primitive "forward": rest to rest over about 2.5 m at a 30 deg saturation
 # angle, 120 Hz mocap. Fly it with --controller bangbang, bangbang-comp or pid.
 description: forward rest to rest, indoor limits (30 deg), 120 Hz mocap
 flightplan: flightplans/forward.yaml

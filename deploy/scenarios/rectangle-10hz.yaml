@@ -1,4 +1,4 @@
-# The rectangle circuit with the seed's reduced feedback: mocap at 10 Hz.
+# The rectangle circuit with the thesis's reduced feedback: mocap at 10 Hz.
 description: rectangle circuit with 10 Hz mocap
 flightplan: flightplans/rectangle.yaml
 controller: bangbang

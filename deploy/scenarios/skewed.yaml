@@ -1,4 +1,4 @@
-# Seed Fig. 1: 15 m forward and 5 m sideways, rest to rest, Table I limits.
+# Thesis Fig. 1: 15 m forward and 5 m sideways, rest to rest, Table I limits.
 description: skewed 15 m + 5 m flight at the Table I limits
 flightplan: flightplans/skewed.yaml
 controller: bangbang

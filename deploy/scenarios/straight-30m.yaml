@@ -1,4 +1,4 @@
-# Seed Fig. 2: 30 m straight, rest to rest, with the Table I limits (70 deg); the switching time
+# Thesis Fig. 2: 30 m straight, rest to rest, with the Table I limits (70 deg); the switching time
 # converges to about 1.9 s.
 description: 30 m straight at the Table I limits
 flightplan: flightplans/straight-30m.yaml

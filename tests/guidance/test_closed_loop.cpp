@@ -1,5 +1,5 @@
 // The guidance controllers in closed loop with the real plant, IMU and INDI libraries (no DDS,
-// guidance on the true state; tools/sim_flight.hpp): the seed's Table III in kind.
+// guidance on the true state; tools/sim_flight.hpp): the thesis's Table III in kind.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +14,7 @@ namespace swiftlet::tools {
 namespace {
 
 const std::string kDeploy = SWIFTLET_DEPLOY_DIR;
-// The seed's indoor flights used 25-35 deg.
+// The thesis's indoor flights used 25-35 deg.
 constexpr double kMaxTiltDeg = 30.0;
 
 SimFlightConfig config(const char* controller) {
@@ -59,7 +59,7 @@ TEST(ClosedLoopFlight, FourMetreForwardLegInTheSeedsOrder) {
     EXPECT_LT(m->final_error_m, 0.05);
     EXPECT_LT(m->final_speed_mps, 0.05);
   }
-  // Seed Table III: bang-bang arrives before PID ...
+  // Thesis Table III: bang-bang arrives before PID ...
   EXPECT_LT(bb.arrival_s, pid.arrival_s);
   EXPECT_LT(comp.arrival_s, pid.arrival_s);
   // ... compensation takes most of the overshoot and of the velocity error at the target ...
@@ -73,7 +73,7 @@ TEST(ClosedLoopFlight, FourMetreForwardLegInTheSeedsOrder) {
                                   std::to_string(pid.arrival_s));
 }
 
-// The seed: compensation reduces overshoot and velocity error for every manoeuvre; the backward
+// The thesis: compensation reduces overshoot and velocity error for every manoeuvre; the backward
 // and sideways legs use the pitch-backward and roll models.
 TEST(ClosedLoopFlight, CompensationHelpsBackwardAndSideways) {
   for (const auto& [name, leg] : {std::pair{"4 m backward leg", Eigen::Vector3d(-4.0, 0.0, 0.0)},

@@ -258,7 +258,7 @@ TEST(Altitude, FeedforwardCompensatesTilt) {
 }
 
 // A point-mass plant with the prediction model's forces plus first-order, rate-limited attitude
-// (360 deg/s, seed Table I): the bang-bang state machine must complete a rest-to-rest leg.
+// (360 deg/s, thesis Table I): the bang-bang state machine must complete a rest-to-rest leg.
 struct ToyPlant {
   Eigen::Vector3d p{0, 0, -1}, v{0, 0, 0};
   double roll = 0, pitch = 0, yaw = 0;
@@ -324,7 +324,7 @@ TEST(ClosedLoopToyPlant, FourMetreForwardLegEndsInRest) {
     EXPECT_LT(m->final_speed_mps, 0.1);
     EXPECT_TRUE(std::isfinite(m->arrival_s));
   }
-  // Seed Table III in kind: bang-bang arrives first, compensation overshoots less.
+  // Thesis Table III in kind: bang-bang arrives first, compensation overshoots less.
   EXPECT_LT(bb.arrival_s, pid.arrival_s);
   EXPECT_LT(comp.overshoot_m, bb.overshoot_m);
   RecordProperty("bangbang_arrival_s", std::to_string(bb.arrival_s));

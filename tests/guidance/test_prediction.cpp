@@ -30,7 +30,7 @@ TEST(Prediction, AppendixAConstantsMatchInitialConditions) {
   EXPECT_NEAR(s.position(0.0, n), 2.0, 1e-15);
   EXPECT_NEAR(s.velocity(0.0, n), -3.0, 1e-15);
   EXPECT_NEAR(s.c1() + s.c2(), 2.0, 1e-15);
-  // Equation (1a) in the seed's own form.
+  // Equation (1a) in the thesis's own form.
   const double t = 1.3;
   const double seed = s.c1() * std::exp(-s.k_per_s * t) + s.c2() + s.terminal_mps() * t;
   EXPECT_NEAR(s.position(t, n), seed, 1e-12);

@@ -60,7 +60,7 @@ SwitchProblem random_problem(std::mt19937_64& rng, bool with_loss) {
 }
 
 TEST(Switching, ThirtyMetreRestToRestMatchesSeedFigure2) {
-  // Seed Part I Fig. 2: "switching times ... converge to a value of 1.9 seconds".
+  // Thesis Part I Fig. 2: "switching times ... converge to a value of 1.9 seconds".
   const SwitchProblem p = table_one(30.0, 0.0, 0.0);
   const SwitchResult r = solve_switch(p);
   ASSERT_EQ(r.status, SwitchStatus::Solved);
@@ -73,7 +73,7 @@ TEST(Switching, ThirtyMetreRestToRestMatchesSeedFigure2) {
   EXPECT_NEAR(vel, 0.0, 1e-9);
   EXPECT_EQ(r.evaluations.count, 5);
 
-  // The seed's bisection: 0.01 s precision from a 5 s initial bracket in 9 steps.
+  // The thesis's bisection: 0.01 s precision from a 5 s initial bracket in 9 steps.
   const SwitchResult b = solve_switch_bisection(p);
   EXPECT_EQ(b.iterations, 9);
   EXPECT_NEAR(b.switch_time_s, r.switch_time_s, 0.01);
@@ -152,12 +152,12 @@ TEST(Switching, CompensationShiftsThePredictionAsTheModelSays) {
 
   // A pure time loss changes nothing but the arrival, by exactly that time.
   SwitchProblem dt_only = plain;
-  dt_only.loss.dt0_s = 0.128;  // s, the value measured in the seed's Part III 4.5
+  dt_only.loss.dt0_s = 0.128;  // s, the value measured in the thesis's Part III 4.5
   const SwitchResult r1 = solve_switch(dt_only);
   EXPECT_NEAR(r1.switch_time_s, r0.switch_time_s, 1e-9);
   EXPECT_NEAR(r1.arrival_time_s, r0.arrival_time_s + 0.128, 1e-9);
 
-  // Distance lost during the rotation: brake earlier (seed Fig. 8), and the braking segment
+  // Distance lost during the rotation: brake earlier (thesis Fig. 8), and the braking segment
   // starts exactly dp beyond where the switch leaves the vehicle.
   SwitchProblem dp = plain;
   dp.loss.dp_per_mps = 0.3;  // s

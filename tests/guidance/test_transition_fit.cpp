@@ -100,7 +100,7 @@ TEST(TransitionFit, NoiseGivesTheNoiseAsRmse) {
 }
 
 TEST(TransitionFit, ARegressorWithoutSpreadIsDroppedNotFittedToNoise) {
-  // Every flight at one max tilt (as the seed's): the angle cannot be told from the intercept.
+  // Every flight at one max tilt (as the thesis's): the angle cannot be told from the intercept.
   std::vector<double> v{1.0, 2.0, 3.0, 4.0}, a(4, 1.0472), y;
   for (double s : v) y.push_back(0.05 + 0.1 * s + 0.2 * 1.0472);
   const LinearFit f = fit_linear(v, a, y);

@@ -21,7 +21,7 @@ foreach(rate 120 10)
   set_tests_properties(integration.estimator.hover_${rate}hz PROPERTIES LABELS integration TIMEOUT 120)
 endforeach()
 
-# Scenarios in lockstep with their expect: blocks: the seed's six motion primitives with every
+# Scenarios in lockstep with their expect: blocks: the thesis's six motion primitives with every
 # controller (domains 31-48), the rectangle with bang-bang and PID (49-50).
 set(primitive_runs)
 set(domain 30)
@@ -49,7 +49,7 @@ foreach(controller bangbang pid)
     FIXTURES_SETUP rectangle_runs)
 endforeach()
 
-# The seed's Table III ordering across controllers, from the runs above.
+# The thesis's Table III ordering across controllers, from the runs above.
 add_test(NAME scenario.primitives.seed_ordering
   COMMAND swiftlet_cli compare ${primitive_runs} --html ${CMAKE_BINARY_DIR}/test-runs/primitives/compare.html
     --expect "bangbang.time_of_arrival_s < pid.time_of_arrival_s"

@@ -71,7 +71,7 @@ TEST(Plant, FreeFallFollowsTheLinearDragSolution) {
   EXPECT_LT(plant.state().p_WB.z() + 100.0, 0.8 * 0.5 * p.gravity_mps2 * 9.0);
 }
 
-// Seed equations (1) and (2): constant attitude with the vertical thrust compensated, linear drag.
+// Thesis equations (1) and (2): constant attitude, the vertical thrust compensated, linear drag.
 void expect_seed_equations(double pitch, double roll, const Eigen::Vector2d& v0) {
   const VehicleParams p;
   Plant plant(p);
@@ -95,7 +95,7 @@ void expect_seed_equations(double pitch, double roll, const Eigen::Vector2d& v0)
     const double x = c1 * e + c2 + ax_ss * t, xd = -cd / m * c1 * e + ax_ss;
     const double y = c3 * e + c4 + ay_ss * t, yd = -cd / m * c3 * e + ay_ss;
     const auto& st = plant.state();
-    // The 1 % the seed's predictor is held to, and the much tighter agreement RK4 actually gives.
+    // The 1 % the thesis's predictor is held to, and the much tighter agreement RK4 actually gives.
     EXPECT_NEAR(st.p_WB.x(), x, 0.01 * std::abs(x) + 1e-9) << "t=" << t;
     EXPECT_NEAR(st.v_WB_W.x(), xd, 0.01 * std::abs(xd) + 1e-9) << "t=" << t;
     EXPECT_NEAR(st.p_WB.x(), x, 1e-7 * (1.0 + std::abs(x)));

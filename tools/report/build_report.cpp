@@ -170,7 +170,7 @@ std::vector<Plot> make_plots(const RunData& run, const json& metrics, const std:
   }
 
   // Predicted arrival and switching times, referred to the start of their leg: flat while the
-  // prediction is stable (seed Fig. 5 and 15). A blank line starts a new leg's line.
+  // prediction is stable (thesis Fig. 5 and 15). A blank line starts a new leg's line.
   bool any_prediction = false;
   {
     std::ostringstream ar;

@@ -1,5 +1,5 @@
 #pragma once
-// Comparison of runs after the seed's Table III (`swiftlet compare DIR...`).
+// Comparison of runs after the thesis's Table III (`swiftlet compare DIR...`).
 //
 // Rows are grouped by metric, one row per controller (metrics.json "controller"), one column per
 // manoeuvre (metrics.json "scenario"); a cell is the mean over the runs with a value and their
