@@ -1,5 +1,5 @@
 #pragma once
-// Run metrics after the thesis's Table III (docs/architecture.md, Run directory): per leg time of arrival
+// Run metrics after thesis Table III (docs/architecture.md, Run directory): per leg time of arrival
 // (first crossing of the plane through the target perpendicular to the leg), overshoot (largest
 // along-track distance past the target afterwards), velocity error at arrival and closest
 // approach; per lap its time and closest approach to each waypoint; per topic rate, loss (seq
