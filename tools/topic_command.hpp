@@ -3,8 +3,8 @@
 
 namespace swiftlet::tools {
 
-/// `swiftlet topic list|hz|delay|echo ...`: look at the topics of a running launch (README.md,
-/// "Topic tools").
+/// `swiftlet topic list|hz|delay|echo ...`: look at the topics of a running launch
+/// (docs/operating.md, "swiftlet topic").
 void add_topic_command(CLI::App& app);
 
 }  // namespace swiftlet::tools

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- swiftlet's QoS profiles. Code refers to them by name: a topic's writer and reader use the
-     profile of the same name (see the topics table in README.md). -->
+     profile of the same name (see the topics table in docs/architecture.md). -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <!-- The participant lease is the time in which a killed process is noticed (and exclusive

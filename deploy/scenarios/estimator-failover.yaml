@@ -8,7 +8,7 @@ controller: bangbang
 timeout_s: 30
 settle_s: 1.0
 arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
-# udp for every process, since one is killed: why, in README.md under SWIFTLET_TRANSPORT.
+# udp for every process, since one is killed: why, in docs/architecture.md (Transports).
 transport: udp
 components:
   plant: {}

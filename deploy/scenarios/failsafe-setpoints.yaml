@@ -9,7 +9,7 @@ end: duration
 timeout_s: 12
 crash_speed_mps: 1.0
 arena: {min: [-6, -6, -4], max: [6, 6, 0.5]}
-# udp for every process, since one is killed: why, in README.md under SWIFTLET_TRANSPORT.
+# udp for every process, since one is killed: why, in docs/architecture.md (Transports).
 transport: udp
 components:
   plant: {}

@@ -39,7 +39,7 @@ namespace fs = std::filesystem;
 
 // --rt-chain: a component's place in the pipeline from the sensors to the motors. On one CPU
 // under SCHED_FIFO, a stage that preempts the one upstream of it takes a sample through the
-// chain without waiting behind older work (bench/README.md has the measurements).
+// chain without waiting behind older work (docs/design-notes.md, rt-chain, has the measurements).
 constexpr int kLastStage = 3;
 int pipeline_stage(const std::string& executable) {
   if (executable == "estimator") return 1;

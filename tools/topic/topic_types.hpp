@@ -18,8 +18,8 @@ using TopicTypes = TypeList<msg::GroundTruth, msg::ImuSample, msg::MocapPose, ms
                             msg::AttitudeSetpoint, msg::GuidanceStatus, msg::MotorCommand, msg::Flightplan,
                             msg::Health, msg::Clock, msg::StepDone>;
 
-/// One row of the topics table (README.md): the name, the type without its module prefix and the
-/// QoS profile its writers and readers use.
+/// One row of the topics table (docs/architecture.md): the name, the type without its module
+/// prefix and the QoS profile its writers and readers use.
 struct KnownTopic {
   std::string name;
   std::string type;
