@@ -76,7 +76,7 @@ P("| case | mean | median | p99 (per call) | evaluations | anchor | ratio |")
 P("|---|---|---|---|---|---|---|")
 ratios = {}
 rows = [("FullSolveClosedForm", "full solve, production closed form"),
-        ("FullSolveBisectionBaseline", "full solve, seed Algorithm 1 bisection"),
+        ("FullSolveBisectionBaseline", "full solve, thesis Algorithm 1 bisection"),
         ("FullSolveCompensated", "full solve + transition compensation"),
         ("BangBangControllerUpdate", "bang-bang controller update (solve + outputs)"),
         ("PidUpdate", "PID update"),

@@ -59,7 +59,7 @@ int run_compare(const CompareOptions& o) {
 
 void add_compare_command(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
-  auto* cmd = app.add_subcommand("compare", "compare runs like the seed's Table III (rows: metric and controller, "
+  auto* cmd = app.add_subcommand("compare", "compare runs like the thesis's Table III (rows: metric and controller, "
                                             "columns: manoeuvre)");
   cmd->add_option("dirs", o->dirs, "run directories (each with metrics.json)")->required();
   cmd->add_option("--html", o->html, "HTML output (default: compare.html next to the first run directory)");

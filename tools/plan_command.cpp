@@ -139,7 +139,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--cd", opts->cd, "Override the drag coefficient of the vehicle file (kg/s)");
   cmd->add_option("--compensation", opts->compensation,
                   "Transition model YAML (pitch_forward, pitch_backward, roll); enables compensation");
-  cmd->add_option("--solver", opts->solver, "closed-form (production) or bisection (the seed's Algorithm 1)")
+  cmd->add_option("--solver", opts->solver, "closed-form (production) or bisection (the thesis's Algorithm 1)")
       ->check(CLI::IsMember({"closed-form", "bisection"}))
       ->capture_default_str();
   cmd->callback([opts] {

@@ -59,7 +59,7 @@ SwitchProblem random_problem(std::mt19937_64& rng, bool with_loss) {
   return p;
 }
 
-TEST(Switching, ThirtyMetreRestToRestMatchesSeedFigure2) {
+TEST(Switching, ThirtyMetreRestToRestMatchesThesisFigure2) {
   // Thesis Part I Fig. 2: "switching times ... converge to a value of 1.9 seconds".
   const SwitchProblem p = table_one(30.0, 0.0, 0.0);
   const SwitchResult r = solve_switch(p);

@@ -50,17 +50,17 @@ foreach(controller bangbang pid)
 endforeach()
 
 # The thesis's Table III ordering across controllers, from the runs above.
-add_test(NAME scenario.primitives.seed_ordering
+add_test(NAME scenario.primitives.thesis_ordering
   COMMAND swiftlet_cli compare ${primitive_runs} --html ${CMAKE_BINARY_DIR}/test-runs/primitives/compare.html
     --expect "bangbang.time_of_arrival_s < pid.time_of_arrival_s"
     --expect "bangbang-comp.overshoot_m < bangbang.overshoot_m"
     --expect "bangbang-comp.velocity_error_mps < bangbang.velocity_error_mps"
     --expect "pid.overshoot_m < bangbang-comp.overshoot_m")
-set_tests_properties(scenario.primitives.seed_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED primitive_runs)
-add_test(NAME scenario.rectangle.seed_ordering
+set_tests_properties(scenario.primitives.thesis_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED primitive_runs)
+add_test(NAME scenario.rectangle.thesis_ordering
   COMMAND swiftlet_cli compare ${rectangle_runs} --html ${CMAKE_BINARY_DIR}/test-runs/rectangle/compare.html
     --expect "bangbang.lap_time_s < pid.lap_time_s")
-set_tests_properties(scenario.rectangle.seed_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED rectangle_runs)
+set_tests_properties(scenario.rectangle.thesis_ordering PROPERTIES LABELS scenario FIXTURES_REQUIRED rectangle_runs)
 
 # Determinism: two lockstep runs, same scenario and seed, byte-identical CSV exports (domains 51-52).
 add_test(NAME scenario.determinism

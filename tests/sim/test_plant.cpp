@@ -72,7 +72,7 @@ TEST(Plant, FreeFallFollowsTheLinearDragSolution) {
 }
 
 // Thesis equations (1) and (2): constant attitude, the vertical thrust compensated, linear drag.
-void expect_seed_equations(double pitch, double roll, const Eigen::Vector2d& v0) {
+void expect_thesis_equations(double pitch, double roll, const Eigen::Vector2d& v0) {
   const VehicleParams p;
   Plant plant(p);
   PlantState s;
@@ -107,14 +107,14 @@ void expect_seed_equations(double pitch, double roll, const Eigen::Vector2d& v0)
   }
 }
 
-TEST(Plant, ConstantPitchFollowsSeedEquation1) { expect_seed_equations(-20.0 * M_PI / 180.0, 0.0, {0.0, 0.0}); }
+TEST(Plant, ConstantPitchFollowsThesisEquation1) { expect_thesis_equations(-20.0 * M_PI / 180.0, 0.0, {0.0, 0.0}); }
 
-TEST(Plant, ConstantPitchFromMotionFollowsSeedEquation1) {
-  expect_seed_equations(30.0 * M_PI / 180.0, 0.0, {4.0, 0.0});  // braking from 4 m/s
+TEST(Plant, ConstantPitchFromMotionFollowsThesisEquation1) {
+  expect_thesis_equations(30.0 * M_PI / 180.0, 0.0, {4.0, 0.0});  // braking from 4 m/s
 }
 
-TEST(Plant, PitchAndRollFollowSeedEquation2) {
-  expect_seed_equations(-20.0 * M_PI / 180.0, 15.0 * M_PI / 180.0, {1.0, -0.5});
+TEST(Plant, PitchAndRollFollowThesisEquation2) {
+  expect_thesis_equations(-20.0 * M_PI / 180.0, 15.0 * M_PI / 180.0, {1.0, -0.5});
 }
 
 TEST(Plant, DropFromOneMetreLandsAndRests) {
