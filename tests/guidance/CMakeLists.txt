@@ -7,3 +7,8 @@ swiftlet_gtest(test_guidance_closed_loop
   SOURCES test_closed_loop.cpp test_transition_fit.cpp
   LIBS swiftlet_sim_flight)
 target_compile_definitions(test_guidance_closed_loop PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_DEPLOY_DIR}")
+
+# The bang-bang prediction against an independent RK4 integration of the thesis's model.
+swiftlet_gtest(test_guidance_oracle
+  SOURCES test_switching_oracle.cpp
+  LIBS swiftlet_guidance)
