@@ -1,3 +1,8 @@
 swiftlet_gtest(test_estimator
   SOURCES test_flight.cpp test_rejection.cpp test_outage.cpp test_complementary.cpp
   LIBS swiftlet_estimator swiftlet_mocap swiftlet_attitude swiftlet_sim swiftlet_params)
+
+# The mocap gate alone, at the boundary of every rejection reason.
+swiftlet_gtest(test_estimator_gate
+  SOURCES test_mocap_gate_boundaries.cpp
+  LIBS swiftlet_estimator)
