@@ -173,7 +173,7 @@ class AttitudeNode {
       if (stale) {
         const double cos_tilt = (q_WB * Eigen::Vector3d::UnitZ()).z();
         sp = level_hover_setpoint(q_WB, failsafe_thrust_N(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
-                                                           vz_mps_, cos_tilt));
+                                                           vz_mps_, cos_tilt, vehicle_.drag_coefficient_kgps));
       }
       const Eigen::Vector3d w = to_eigen(imu->w_WB_B());
       const IndiOutput out = new_gyro ? indi_.update(sp, w, q_WB, dt_s) : indi_.resolve(sp, w, q_WB);

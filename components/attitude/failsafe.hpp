@@ -22,12 +22,16 @@ struct FailsafeParams {
 
 /// Collective thrust (N) while setpoints have been stale for stale_s: hover thrust, then the
 /// thrust that holds descent_rate_mps. vz_mps is the vertical velocity (NED, + down); cos_tilt
-/// the cosine of the tilt, so that the vertical part of the thrust is what is controlled.
+/// the cosine of the tilt, so that the vertical part of the thrust is what is controlled;
+/// drag_coefficient_kgps the vehicle's linear drag (F = -Cd v), whose vertical part the descent
+/// thrust cancels so that the descent-speed error decays at vertical_gain_per_s and the descent
+/// settles at descent_rate_mps rather than below it.
 inline double failsafe_thrust_N(const FailsafeParams& p, double stale_s, double mass_kg, double gravity_mps2,
-                                double vz_mps, double cos_tilt) {
+                                double vz_mps, double cos_tilt, double drag_coefficient_kgps) {
   const double c = std::max(cos_tilt, 0.5);
   if (stale_s < p.descend_after_s || !std::isfinite(vz_mps)) return mass_kg * gravity_mps2 / c;
-  const double a_up = gravity_mps2 + p.vertical_gain_per_s * (vz_mps - p.descent_rate_mps);
+  const double a_up = gravity_mps2 - drag_coefficient_kgps / mass_kg * vz_mps +
+                      p.vertical_gain_per_s * (vz_mps - p.descent_rate_mps);
   return std::clamp(mass_kg * a_up / c, 0.3 * mass_kg * gravity_mps2, 1.5 * mass_kg * gravity_mps2);
 }
 
