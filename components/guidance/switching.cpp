@@ -294,6 +294,15 @@ SwitchResult solve_switch(const SwitchProblem& p, const RootSettings& s) {
     if (next > kMaxHorizonS) break;
     ts = next;
   }
+  // A positive first guess skips the check of E(0) above, and the bracket can then close onto
+  // ts = 0 from above with E still positive: braking now is already late.
+  if (lo == 0.0 && e.error_m > s.position_tolerance_m) {
+    const SwitchEval e0 = eval_switch(p, 0.0, r.evaluations);
+    if (e0.error_m > s.position_tolerance_m) {
+      finish_too_fast(p, s, e0.error_m, r);
+      return r;
+    }
+  }
   finish_solved(p, s, ts, e, r);
   if (!converged && r.status == SwitchStatus::Solved) r.status = SwitchStatus::NoConvergence;
   return r;

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <random>
@@ -234,9 +235,13 @@ void check_against_oracle(const Case& c, const SwitchResult& r, const char* solv
                           std::map<SwitchStatus, int>& seen) {
   const double time_tol = kTimeTol;
   const SwitchProblem& p = c.p;
-  SCOPED_TRACE(testing::Message() << solver << " case " << i << ": D " << p.distance_m << " v0 " << p.speed_mps
-                                  << " vd " << p.desired_speed_mps << " A " << p.accel_mps2 << " k " << p.k_per_s
-                                  << (c.with_loss ? " with loss" : "") << " -> " << to_string(r.status));
+  const TransitionLoss& l = p.loss;
+  SCOPED_TRACE(testing::Message() << std::setprecision(17) << solver << " case " << i << ": D " << p.distance_m
+                                  << " v0 " << p.speed_mps << " vd " << p.desired_speed_mps << " A " << p.accel_mps2
+                                  << " k " << p.k_per_s << " loss dt " << l.dt0_s << " + " << l.dt_per_mps << " v, dp "
+                                  << l.dp0_m << " + " << l.dp_per_mps << " v, dv " << l.dv0_mps << " + "
+                                  << l.dv_per_mps << " v -> " << to_string(r.status) << " ts " << r.switch_time_s
+                                  << " T " << r.arrival_time_s << " residual " << r.residual_m);
   ASSERT_TRUE(std::isfinite(r.switch_time_s) && std::isfinite(r.arrival_time_s));
   if (!c.with_loss) {
     double t_through = kNaN;
@@ -244,7 +249,6 @@ void check_against_oracle(const Case& c, const SwitchResult& r, const char* solv
     ASSERT_EQ(to_string(r.status), to_string(expected));
   }
   ++seen[r.status];
-  const TransitionLoss& l = p.loss;
   switch (r.status) {
     case SwitchStatus::Solved: {
       ASSERT_GE(r.switch_time_s, 0.0);
@@ -377,6 +381,26 @@ TEST(SwitchingOracle, TooFastToStopArrivalIncludesTheTransition) {
   const SwitchResult b = solve_switch_bisection(p);
   ASSERT_EQ(b.status, SwitchStatus::TooFastToStop);
   EXPECT_NEAR(b.arrival_time_s, 0.128 + hit.t, 1e-6);
+}
+
+TEST(SwitchingOracle, TooFastByLessThanTheFirstGuessSaysIsTooFast) {
+  // Found by the randomized case below at 20000 cases: with speed-dependent losses the first
+  // guess of solve_switch was a tiny positive switching time, so E(0) was never evaluated, and
+  // the Newton bracket closed onto ts = 0 from above with E = 8e-5 m > 0. It returned "solved"
+  // at ts = 6e-10 s with a residual 80 times its tolerance; braking now is already late.
+  SwitchProblem p;
+  p.distance_m = 0.10834128094466053;
+  p.speed_mps = 0.82080620536694771;
+  p.accel_mps2 = 3.627398074117032;
+  p.k_per_s = 2.0709484493279566;
+  p.loss = {0.13952569077327515, 0.0044900985360413143, 0.082080436534100187,
+            0.0084870492689804403, -0.13948809894776831, -0.34014751296972945};
+  const Manoeuvre now = fly(p, 0.0);
+  ASSERT_GT(now.error_m, 5e-5);  // the oracle: braking now stops 0.08 mm beyond the target
+  std::map<SwitchStatus, int> seen;
+  check_against_oracle({p, true}, solve_switch(p), "solve_switch", 0, seen);
+  check_against_oracle({p, true}, solve_switch_bisection(p), "solve_switch_bisection", 0, seen);
+  EXPECT_EQ(seen[SwitchStatus::TooFastToStop], 2);
 }
 
 TEST(SwitchingOracle, RandomProblemsMatchTheIntegratedModelForEveryStatus) {
