@@ -96,6 +96,12 @@ target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_launch swiftlet_cli)
 
+# `swiftlet plan` through its command line (no DDS).
+swiftlet_gtest(test_plan_verb SOURCES test_plan_verb.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
+target_compile_definitions(test_plan_verb PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_plan_verb swiftlet_cli)
+
 # The topic tools: YAML printer and profile inference, then list/hz/delay/echo on a real
 # launch (domains 56-59).
 swiftlet_gtest(test_topic_tools SOURCES test_topic_tools.cpp LIBS swiftlet_topic)
