@@ -350,10 +350,22 @@ TEST(TopicTools, EveryVerbOnARunningLaunch) {
   const auto delay = run_tool({"topic", "delay", "estimator/state", "--count", "2"}, "delay", 20s,
                               {{"SWIFTLET_DOMAIN", d}});
   EXPECT_TRUE(delay.status.exited && delay.status.code == 0) << delay.status.describe();
-  EXPECT_TRUE(std::regex_search(delay.output,
-                                std::regex("estimator/state: now-stamp p50 -?[0-9.]+ p99 -?[0-9.]+ max -?[0-9.]+ ms  "
-                                           "now-origin \\(mocap to here\\) p50 -?[0-9.]+ p99 -?[0-9.]+ max -?[0-9.]+ ms")))
-      << delay.output;
+  // Stamps and the monitor share the host's clock: every delay is >= 0 (the pattern allows no
+  // sign, so a report with a negative delay does not count), and the percentiles are ordered.
+  // Two reports were asked for.
+  const std::regex delay_line("estimator/state: now-stamp p50 ([0-9.]+) p99 ([0-9.]+) max ([0-9.]+) ms  "
+                              "now-origin \\(mocap to here\\) p50 ([0-9.]+) p99 ([0-9.]+) max ([0-9.]+) ms");
+  int delay_reports = 0;
+  for (auto it = std::sregex_iterator(delay.output.begin(), delay.output.end(), delay_line);
+       it != std::sregex_iterator(); ++it) {
+    ++delay_reports;
+    for (int k : {1, 4}) {
+      const double p50 = std::stod((*it)[k]), p99 = std::stod((*it)[k + 1]), max = std::stod((*it)[k + 2]);
+      EXPECT_LE(p50, p99) << it->str();
+      EXPECT_LE(p99, max) << it->str();
+    }
+  }
+  EXPECT_EQ(delay_reports, 2) << delay.output;
 
   const auto echo = run_tool({"topic", "echo", "guidance/status", "--once", "--domain", d}, "echo");
   EXPECT_TRUE(echo.status.exited && echo.status.code == 0) << echo.status.describe();
