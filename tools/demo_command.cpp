@@ -12,6 +12,7 @@
 #include "tools/attitude_steps.hpp"
 #include "tools/launch/launcher.hpp"
 #include "tools/report/compare.hpp"
+#include "tools/report/metrics.hpp"
 #include "tools/self_path.hpp"
 
 #include <chrono>
@@ -52,7 +53,9 @@ std::string timestamp() {
 // The default demo: the rectangle circuit in real time with bang-bang, then with PID, and the
 // seed's Table III comparison of the two.
 int run_rectangle_demo(const DemoOptions& o) {
-  const std::string out = o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir;
+  const std::string out = std::filesystem::path(o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir)
+                              .lexically_normal()
+                              .string();
   std::vector<std::string> dirs;
   int rc = 0;
   for (const char* controller : {"bangbang", "pid"}) {
@@ -73,8 +76,8 @@ int run_rectangle_demo(const DemoOptions& o) {
   const report::CompareTable table = report::compare_runs(runs);
   std::ofstream(out + "/compare.html") << report::compare_html(table, {}, dirs);
   std::cout << "\n" << report::compare_markdown(table) << "\n";
-  for (const auto& d : dirs) std::cout << "demo: report " << d << "/report.html\n";
-  std::cout << "demo: comparison " << out << "/compare.html\n";
+  for (const auto& d : dirs) std::cout << "demo: report " << report::display_path(d + "/report.html") << "\n";
+  std::cout << "demo: comparison " << report::display_path(out + "/compare.html") << "\n";
   return rc;
 }
 
@@ -90,7 +93,9 @@ int run_demo(const DemoOptions& o) {
     return params::kParamErrorExitCode;
   }
   const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
-  const std::string out = o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir;
+  const std::string out = std::filesystem::path(o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir)
+                              .lexically_normal()
+                              .string();
   const std::string logs = out + "/logs";
   std::filesystem::create_directories(logs);
 
@@ -131,7 +136,7 @@ int run_demo(const DemoOptions& o) {
     return {};
   };
   std::cout << "demo: plant, attitude" << (o.estimator ? ", mocap (" + std::to_string(o.mocap_rate_hz) + " Hz), estimator" : "")
-            << " on DDS domain " << domain << ", logs in " << logs << "\n";
+            << " on DDS domain " << domain << ", logs in " << report::display_path(logs) << "\n";
   const auto discovery_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.discovery_timeout_s);
   while (!(truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0 &&
            (!o.estimator || state_sub->received() > 0))) {
@@ -218,7 +223,7 @@ int run_demo(const DemoOptions& o) {
   const auto results = tracker.results();
   const std::string table = format_results(results);
   std::ofstream(out + "/steps.md") << table;
-  std::cout << "\n" << table << "\ndemo: results in " << out << "/steps.md\n";
+  std::cout << "\n" << table << "\ndemo: results in " << report::display_path(out + "/steps.md") << "\n";
   bool passed = true;
   for (const auto& r : results) passed = passed && r.passed;
   if (o.check && !passed) {

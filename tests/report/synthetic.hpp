@@ -42,10 +42,11 @@ inline std::int64_t ms_to_ns(int ms) { return std::int64_t{ms} * 1000000; }
 
 /// Forward rest-to-rest in lockstep, sampled every 10 ms from t = 0 to 4 s:
 ///  - leg 0 (take-off, waypoint 0 at (0, 0, -1)) from t = 0: climbs from z = 0 at 2 m/s, crosses
-///    z = -1 at t = 0.5 s, then hovers;
+///    z = -1 at t = 0.5 s, then hovers (within 0.05 m of it, so arrived, at the 0.48 s sample);
 ///  - leg 1 (waypoint 1 at (2, 0, -1), speed 0) from t = 1 s: x = 2 (t-1)^2 reaches 2 m at t = 2 s
 ///    at 4 m/s, x = 2 + 4 (t-2) - 8 (t-2)^2 peaks at 2.5 m (t = 2.25 s), back at 2 m at t = 2.5 s,
-///    then hovers; so time of arrival 1 s, overshoot 0.5 m, velocity error 4 m/s, min distance 0.
+///    then hovers; within 0.05 m at the 1.99 s sample (x = 1.9602 m at 3.96 m/s): time of arrival
+///    0.99 s, overshoot 0.5 m, velocity error 3.96 m/s, min distance 0.
 ///  - flightplan done from t = 3.5 s.
 /// Guidance predicts arrival at t = 2 s throughout leg 1 and commands 10 deg pitch-down.
 inline void write_forward(const std::string& path, const std::string& controller = "bangbang",

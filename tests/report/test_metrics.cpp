@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
 namespace swiftlet::report {
 namespace {
 
@@ -34,17 +38,21 @@ TEST(Metrics, ForwardLegsOfAKnownTrajectory) {
   EXPECT_EQ(takeoff["from"], "start");
   EXPECT_EQ(takeoff["to"], 0);
   EXPECT_NEAR(takeoff["length_m"].get<double>(), 1.0, 1e-12);
-  EXPECT_NEAR(takeoff["time_of_arrival_s"].get<double>(), 0.5, 1e-9);
-  EXPECT_NEAR(takeoff["velocity_error_mps"].get<double>(), 0.0, 1e-9);  // hovering when it crossed z = -1
+  // Within 0.05 m of z = -1 at the 0.48 s sample (z = -0.96), still climbing at 2 m/s.
+  EXPECT_EQ(takeoff["arrival_by"], "tolerance");
+  EXPECT_NEAR(takeoff["time_of_arrival_s"].get<double>(), 0.48, 1e-9);
+  EXPECT_NEAR(takeoff["velocity_error_mps"].get<double>(), 2.0, 1e-9);
 
   const json& leg = m["legs"][1];
   EXPECT_EQ(leg["from"], 0);
   EXPECT_EQ(leg["to"], 1);
   EXPECT_NEAR(leg["start_s"].get<double>(), 1.0, 1e-9);
   EXPECT_NEAR(leg["length_m"].get<double>(), 2.0, 1e-12);
-  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 1.0, 1e-9);
+  // Within 0.05 m at the 1.99 s sample (x = 1.9602 m, 3.96 m/s), before the plane at 2 s.
+  EXPECT_EQ(leg["arrival_by"], "tolerance");
+  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 0.99, 1e-9);
   EXPECT_NEAR(leg["overshoot_m"].get<double>(), 0.5, 1e-9);
-  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 4.0, 1e-9);
+  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 3.96, 1e-9);
   EXPECT_NEAR(leg["min_distance_m"].get<double>(), 0.0, 1e-9);
 
   // A rest-to-rest primitive (one lap, loop_start 0) is not a circuit: no lap times.
@@ -56,6 +64,189 @@ TEST(Metrics, ForwardLegsOfAKnownTrajectory) {
   EXPECT_EQ(m["topics"]["sim/truth"]["count"], 401);
   EXPECT_EQ(m["topics"]["sim/truth"]["lost"], 0);
   EXPECT_NEAR(m["topics"]["estimator/state"]["latency_us"]["p50"].get<double>(), 2000.0, 1e-9);
+}
+
+// A run in memory, sampled every 10 ms over [0, end_ms]: position(t) and velocity(t) of the
+// vehicle, the waypoint guidance flies at t (or -1 once it declared the plan done).
+struct Trajectory {
+  std::vector<msg::Waypoint> waypoints;
+  int end_ms = 3000;
+  std::function<Eigen::Vector3d(double)> p_W;
+  std::function<Eigen::Vector3d(double)> v_W;
+  std::function<int(double)> waypoint;
+};
+
+msg::Waypoint waypoint(double x, double speed_mps, double radius_m) {
+  msg::Waypoint w;
+  w.p_W({x, 0, -1});
+  w.speed_mps(speed_mps);
+  w.acceptance_radius_m(radius_m);
+  return w;
+}
+
+RunData run_of(const Trajectory& tr) {
+  RunData run;
+  msg::Flightplan plan;
+  plan.plan_id(3);
+  plan.laps(1);
+  plan.waypoints(tr.waypoints);
+  run.flightplans.push_back(plan);
+  for (int ms = 0; ms <= tr.end_ms; ms += 10) {
+    const double t = ms * 1e-3;
+    const std::int64_t ns = test::ms_to_ns(ms);
+    msg::GroundTruth g;
+    g.stamp_ns(static_cast<std::uint64_t>(ns));
+    const Eigen::Vector3d p = tr.p_W(t), v = tr.v_W(t);
+    g.p_WB({p.x(), p.y(), p.z()});
+    g.v_WB_W({v.x(), v.y(), v.z()});
+    g.touchdown_speed_mps(NAN);
+    run.truth.push_back({ns, ns, g});
+    msg::GuidanceStatus s;
+    s.stamp_ns(g.stamp_ns());
+    s.plan_id(3);
+    const int w = tr.waypoint(t);
+    s.waypoint_index(static_cast<std::uint32_t>(w < 0 ? tr.waypoints.size() - 1 : w));
+    s.flightplan_done(w < 0);
+    run.status.push_back({ns, ns, s});
+  }
+  return run;
+}
+
+// Waypoint 0 at x = 0 is the start (the first leg has no length); the manoeuvre is leg 1.
+TEST(Arrival, RestWaypointWithinToleranceWithoutCrossing) {
+  // Overdamped towards x = 2: x = 2 - 2 exp(-4 t) never reaches the plane, comes within 0.05 m
+  // when exp(-4 t) <= 0.025, t >= ln(40) / 4 = 0.922 s, so at the 0.93 s sample.
+  Trajectory tr;
+  tr.waypoints = {waypoint(0, 0, 0.15), waypoint(2, 0, 0.15)};
+  tr.p_W = [](double t) { return Eigen::Vector3d(t < 0.5 ? 0.0 : 2.0 - 2.0 * std::exp(-4.0 * (t - 0.5)), 0, -1); };
+  tr.v_W = [](double t) { return Eigen::Vector3d(t < 0.5 ? 0.0 : 8.0 * std::exp(-4.0 * (t - 0.5)), 0, 0); };
+  tr.waypoint = [](double t) { return t < 0.5 ? 0 : t < 2.0 ? 1 : -1; };
+  const json m = compute_metrics(run_of(tr));
+  ASSERT_EQ(m["legs"].size(), 2u);
+  const json& leg = m["legs"][1];
+  EXPECT_EQ(leg["arrival_by"], "tolerance");
+  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 0.93, 1e-9);
+  EXPECT_EQ(leg["overshoot_m"], 0.0);  // never past the plane
+  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 8.0 * std::exp(-4.0 * 0.93), 1e-9);
+  EXPECT_TRUE(leg["no_arrival"].is_null());
+  EXPECT_EQ(m["metric_params"]["arrival_tolerance_m"], 0.05);
+
+  // A tighter tolerance: within 0.01 m when exp(-4 t) <= 0.005, t >= 1.3246 s.
+  MetricParams tight;
+  tight.arrival_tolerance_m = 0.01;
+  EXPECT_NEAR(compute_metrics(run_of(tr), tight)["legs"][1]["time_of_arrival_s"].get<double>(), 1.33, 1e-9);
+}
+
+TEST(Arrival, RestWaypointCrossingBeforeTolerance) {
+  // At 10 m/s from t = 0.8 s through x = 2 at t = 1 s: the 0.99 s sample is 0.1 m short (outside
+  // the tolerance), the 1 s sample on the plane; then it brakes to stop 1 m past at 1.2 s.
+  Trajectory tr;
+  tr.waypoints = {waypoint(0, 0, 0.15), waypoint(2, 0, 0.15)};
+  tr.p_W = [](double t) {
+    if (t < 0.8) return Eigen::Vector3d(0, 0, -1);
+    if (t < 1.0) return Eigen::Vector3d(10.0 * (t - 0.8), 0, -1);
+    const double u = std::min(t - 1.0, 0.2);
+    return Eigen::Vector3d(2.0 + 10.0 * u - 25.0 * u * u, 0, -1);  // stops 1 m past at t = 1.2 s
+  };
+  tr.v_W = [](double t) { return Eigen::Vector3d(t < 0.8 ? 0.0 : t < 1.0 ? 10.0 : std::max(0.0, 10.0 - 50.0 * (t - 1.0)), 0, 0); };
+  tr.waypoint = [](double t) { return t < 0.8 ? 0 : 1; };  // guidance never counts it reached
+  const json m = compute_metrics(run_of(tr));
+  const json& leg = m["legs"][1];
+  EXPECT_EQ(leg["arrival_by"], "plane");
+  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(leg["overshoot_m"].get<double>(), 1.0, 1e-9);
+}
+
+TEST(Arrival, PassThroughWaypointReachedByRadius) {
+  // Waypoint 1 at x = 2 passed at 2 m/s with a 0.7 m radius, x = 2 t from t = 0: guidance
+  // counts it reached at 0.7 s (0.62 m short) and flies on to waypoint 2.
+  Trajectory tr;
+  tr.waypoints = {waypoint(0, 0, 0.15), waypoint(2, 2, 0.7), waypoint(2, 0, 0.7)};
+  tr.waypoints[2].p_W({2, 3, -1});
+  tr.end_ms = 2000;
+  tr.p_W = [](double t) { return Eigen::Vector3d(t < 0.01 ? 0.0 : 2.0 * (t - 0.01), 0, -1); };
+  tr.v_W = [](double t) { return Eigen::Vector3d(t < 0.01 ? 0.0 : 2.0, 0, 0); };
+  tr.waypoint = [](double t) { return t < 0.01 ? 0 : t < 0.7 ? 1 : 2; };
+  const json m = compute_metrics(run_of(tr));
+  ASSERT_EQ(m["legs"].size(), 3u);
+  const json& leg = m["legs"][1];
+  EXPECT_EQ(leg["arrival_by"], "guidance");
+  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 0.69, 1e-9);
+  EXPECT_NEAR(leg["arrival_distance_m"].get<double>(), 2.0 - 2.0 * 0.69, 1e-9);
+  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(leg["overshoot_m"], 0.0);
+  // The last leg (a rest waypoint at (2, 3)) is never reached: null, with the reason.
+  const json& last = m["legs"][2];
+  EXPECT_TRUE(last["time_of_arrival_s"].is_null());
+  EXPECT_TRUE(last["overshoot_m"].is_null());
+  EXPECT_TRUE(last["velocity_error_mps"].is_null());
+  EXPECT_NE(last["no_arrival"].get<std::string>().find("not reached"), std::string::npos) << last["no_arrival"];
+  EXPECT_NE(format_summary(m).find("arrival - (not reached"), std::string::npos) << format_summary(m);
+}
+
+TEST(Arrival, RestWaypointGuidanceCountedReachedShortOfTolerance) {
+  // Settles 0.1 m short of x = 2 (outside 0.05 m, never past the plane); guidance, with a
+  // 0.15 m radius, declares the plan done at t = 1.5 s: arrival then, overshoot 0.
+  Trajectory tr;
+  tr.waypoints = {waypoint(0, 0, 0.15), waypoint(2, 0, 0.15)};
+  tr.p_W = [](double t) { return Eigen::Vector3d(t < 0.5 ? 0.0 : 1.9 - 1.9 * std::exp(-4.0 * (t - 0.5)), 0, -1); };
+  tr.v_W = [](double t) { return Eigen::Vector3d(t < 0.5 ? 0.0 : 7.6 * std::exp(-4.0 * (t - 0.5)), 0, 0); };
+  tr.waypoint = [](double t) { return t < 0.5 ? 0 : t < 1.5 ? 1 : -1; };
+  const json leg = compute_metrics(run_of(tr))["legs"][1];
+  EXPECT_EQ(leg["arrival_by"], "guidance");
+  EXPECT_NEAR(leg["time_of_arrival_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(leg["overshoot_m"], 0.0);
+  EXPECT_NEAR(leg["velocity_error_mps"].get<double>(), 7.6 * std::exp(-4.0), 1e-9);
+}
+
+TEST(Arrival, MissingTopicsGiveAReason) {
+  RunData empty;
+  json m = compute_metrics(empty);
+  EXPECT_TRUE(m["legs"].empty());
+  EXPECT_EQ(m["no_legs"], "no flightplan in the recording");
+  EXPECT_NE(format_summary(m).find("no legs: no flightplan"), std::string::npos);
+  Trajectory tr;
+  tr.waypoints = {waypoint(0, 0, 0.15)};
+  tr.p_W = [](double) { return Eigen::Vector3d(0, 0, -1); };
+  tr.v_W = [](double) { return Eigen::Vector3d::Zero(); };
+  tr.waypoint = [](double) { return 0; };
+  RunData no_status = run_of(tr);
+  no_status.status.clear();
+  m = compute_metrics(no_status);
+  EXPECT_EQ(m["no_legs"], "no guidance/status in the recording");
+  RunData no_truth = run_of(tr);
+  no_truth.truth.clear();
+  EXPECT_EQ(compute_metrics(no_truth)["no_legs"], "no ground truth (sim/truth) in the recording");
+}
+
+TEST(Summary, RoundedWithUnitsAndRelativePaths) {
+  const std::string dir = test::fresh_dir("metrics_summary");
+  test::write_forward(dir + "/recording.sqlite");
+  const std::string text = format_summary(metrics_of(dir + "/recording.sqlite"));
+  EXPECT_NE(text.find("completed, sim 4.00 s in 1.50 s wall\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  leg 0 -> 1: arrival 0.99 s (within tolerance), overshoot 0.50 m, velocity error 3.96 m/s, "
+                      "closest 0.00 m\n"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("null"), std::string::npos) << text;
+  EXPECT_EQ(format_value(1.3222634420000001, 2, "s"), "1.32 s");
+  EXPECT_EQ(format_value(json(), 2, "s"), "-");
+  EXPECT_EQ(display_path("deploy/../runs/x"), "runs/x");
+  EXPECT_EQ(display_path(std::filesystem::current_path().string() + "/a/../b"), "b");
+  EXPECT_EQ(display_path("/nowhere/deploy/../runs"), "/nowhere/runs");
+}
+
+TEST(Summary, CircuitShowsLapTableAndTheLastLap) {
+  const std::string dir = test::fresh_dir("metrics_summary_circuit");
+  test::write_circuit(dir + "/recording.sqlite");
+  const std::string text = format_summary(metrics_of(dir + "/recording.sqlite"));
+  EXPECT_NE(text.find("  leg start -> 0: "), std::string::npos) << text;
+  EXPECT_NE(text.find("  lap  time     closest approach per waypoint\n  0    2.50 s   3.00 4.00 m\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("  last lap (1):\n  leg 2 -> 1 (lap 1): "), std::string::npos) << text;
+  EXPECT_NE(text.find("  2 legs of earlier laps in metrics.json"), std::string::npos) << text;
+  EXPECT_EQ(text.find("leg 0 -> 1:"), std::string::npos) << text;  // lap 0's legs are not listed
 }
 
 TEST(Metrics, RealTimeEndToEndLatency) {

@@ -1,4 +1,5 @@
 #include "tools/launch/launcher.hpp"
+#include "tools/report/metrics.hpp"
 
 #include "tools/launch/hosted_component.hpp"
 
@@ -584,7 +585,7 @@ int Launcher::run() {
   if (!o_.quiet) {
     std::cerr << "launch: " << s_.name << " (" << (lockstep_ ? "lockstep" : "real time")
               << (o_.compose ? ", composed in one process" : "") << ", " << s_.controller
-              << ", seed " << s_.seed << ") on DDS domain " << domain_ << " -> " << out_ << "\n";
+              << ", seed " << s_.seed << ") on DDS domain " << domain_ << " -> " << report::display_path(out_) << "\n";
   }
 
   std::unique_ptr<Executor> executor;

@@ -65,19 +65,12 @@ int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet
 
   const std::string outcome = metrics["outcome"];
   if (!quiet || outcome != "completed") {
-    std::cerr << "launch: " << outcome;
-    if (!metrics["outcome_detail"].get<std::string>().empty()) std::cerr << " (" << metrics["outcome_detail"].get<std::string>() << ")";
-    std::cerr << ", sim " << metrics["sim_time_s"].get<double>() << " s in " << metrics["wall_time_s"].dump()
-              << " s wall\n";
-    for (const auto& leg : metrics["legs"]) {
-      std::cerr << "  leg " << leg["from"].dump() << " -> " << leg["to"].dump() << ": arrival "
-                << leg["time_of_arrival_s"].dump() << " s, overshoot " << leg["overshoot_m"].dump() << " m, velocity error "
-                << leg["velocity_error_mps"].dump() << " m/s\n";
-    }
+    std::cerr << "launch: " << format_summary(metrics);
     for (const auto& r : results) {
-      std::cerr << "  expect " << r.metric << " " << r.wanted << ": got " << r.got << (r.held ? "  ok" : "  FAILED") << "\n";
+      std::cerr << "  expect " << r.metric << " " << r.wanted << ": got " << (r.got == "null" ? "- (no value)" : r.got)
+                << (r.held ? "  ok" : "  FAILED") << "\n";
     }
-    std::cerr << "launch: run directory " << run_dir << "\n";
+    std::cerr << "launch: run directory " << display_path(run_dir) << "\n";
   }
   return outcome == "completed" ? 0 : 1;
 }

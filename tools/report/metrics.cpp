@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
 #include <limits>
 #include <optional>
 #include <string>
@@ -144,7 +147,7 @@ json topic_metrics(const RunData& run) {
 
 }  // namespace
 
-json compute_metrics(const RunData& run) {
+json compute_metrics(const RunData& run, const MetricParams& params) {
   json m;
   auto meta = [&](const char* key, const char* fallback) {
     const auto it = run.meta.find(key);
@@ -165,12 +168,18 @@ json compute_metrics(const RunData& run) {
   m["stepping_wall_s"] = parse_number<double>(meta("stepping_wall_s", "0"));
   m["stepping_sim_s"] = parse_number<double>(meta("stepping_sim_s", "0"));
   m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
+  m["metric_params"] = {{"arrival_tolerance_m", params.arrival_tolerance_m}};
   m["legs"] = json::array();
   m["laps"] = json::array();
+  m["no_legs"] = run.flightplans.empty() ? "no flightplan in the recording"
+                 : run.truth.empty()     ? "no ground truth (sim/truth) in the recording"
+                 : run.status.empty()    ? "no guidance/status in the recording"
+                                         : "";
   const auto owners = owner_changes(run);
 
   if (!run.flightplans.empty() && !run.truth.empty()) {
     const msg::Flightplan& plan = run.flightplans.front();
+    m["plan"] = {{"laps", plan.laps()}, {"loop_start", plan.loop_start()}, {"waypoints", plan.waypoints().size()}};
     const StatusList status = owned_status(run, owners);
     const auto starts = leg_starts(status, plan.plan_id());
     const auto done = done_time(status, plan.plan_id());
@@ -185,6 +194,14 @@ json compute_metrics(const RunData& run) {
       if (key.index >= plan.waypoints().size()) continue;
       const auto& wp = plan.waypoints()[key.index];
       const std::int64_t leg_end = i + 1 < starts.size() ? starts[i + 1].second : (done ? std::max(*done, end_ns) : end_ns);
+      // The instant guidance counted the waypoint reached: it moved on to the next one, or
+      // declared the plan done on the last.
+      std::optional<std::int64_t> reached_ns;
+      if (i + 1 < starts.size()) {
+        reached_ns = starts[i + 1].second;
+      } else if (done) {
+        reached_ns = *done;
+      }
       const Eigen::Vector3d to = to_eigen(wp.p_W());
       Eigen::Vector3d from;
       json from_label;
@@ -203,29 +220,73 @@ json compute_metrics(const RunData& run) {
       leg["start_s"] = double(start_ns - run.t0_ns) * 1e-9;
       leg["length_m"] = (to - from).norm();
       const Eigen::Vector3d d = to - from;
+      const bool has_plane = d.norm() >= 1e-6;
+      // m past the plane through the target perpendicular to the leg; 0 on a leg of no length.
+      auto along = [&](const Eigen::Vector3d& p) { return has_plane ? (p - to).dot(d.normalized()) : 0.0; };
+      const bool rest = !(wp.speed_mps() > 0.0);
       double min_distance = std::numeric_limits<double>::infinity();
       std::optional<std::int64_t> arrival;
-      double velocity_error = std::nan("");
-      double overshoot = 0.0;
+      std::string arrival_by;
+      std::size_t samples = 0;
       for (const auto& s : run.truth) {
         if (s.stamp_ns < start_ns) continue;
         if (s.stamp_ns > leg_end) break;
+        ++samples;
         const Eigen::Vector3d p = to_eigen(s.msg.p_WB());
-        min_distance = std::min(min_distance, (p - to).norm());
-        if (d.norm() < 1e-6) continue;
-        const double along = (p - to).dot(d.normalized());
-        if (!arrival && along >= 0.0) {
+        const double distance = (p - to).norm();
+        min_distance = std::min(min_distance, distance);
+        if (rest && !arrival && (distance <= params.arrival_tolerance_m || (has_plane && along(p) >= 0.0))) {
           arrival = s.stamp_ns;
-          velocity_error = std::abs(to_eigen(s.msg.v_WB_W()).norm() - wp.speed_mps());
+          // On the sample that is both, "plane": it went past, and may overshoot.
+          arrival_by = has_plane && along(p) >= 0.0 ? "plane" : "tolerance";
         }
-        if (arrival) overshoot = std::max(overshoot, along);
       }
+      // A pass-through waypoint arrives when guidance counts it reached (radius or plane); a
+      // rest waypoint that guidance counted reached (inside its radius, slow) without coming
+      // within the tolerance or past the plane arrives then too, so that every reached
+      // waypoint has a time of arrival.
+      if (!arrival && reached_ns && samples > 0) {
+        arrival = *reached_ns;
+        arrival_by = "guidance";
+      }
+      double velocity_error = std::nan("");
+      double overshoot = std::nan("");
+      double arrival_distance = std::nan("");
+      std::string no_arrival;
+      if (arrival) {
+        const auto& at = truth_at(*arrival).msg;
+        velocity_error = std::abs(to_eigen(at.v_WB_W()).norm() - wp.speed_mps());
+        arrival_distance = (to_eigen(at.p_WB()) - to).norm();
+        // An approach that never crosses the plane has no overshoot.
+        overshoot = std::max(0.0, along(to_eigen(at.p_WB())));
+        for (const auto& s : run.truth) {
+          if (s.stamp_ns < *arrival) continue;
+          if (s.stamp_ns > leg_end) break;
+          overshoot = std::max(overshoot, along(to_eigen(s.msg.p_WB())));
+        }
+      } else {
+        char closest[64];
+        std::snprintf(closest, sizeof closest, "closest %.2f m", min_distance);
+        if (samples == 0) {
+          no_arrival = "no ground truth during the leg";
+        } else if (rest) {
+          no_arrival = "not reached: never within " + format_value(params.arrival_tolerance_m, 2, "m") +
+                       " of the target or past its plane, and guidance did not count it reached (" + closest + ")";
+        } else {
+          no_arrival = std::string("not reached: guidance did not count it reached before the run ended (") + closest + ")";
+        }
+      }
+      leg["rest"] = rest;
       leg["time_of_arrival_s"] = arrival ? json(double(*arrival - start_ns) * 1e-9) : json(nullptr);
-      leg["overshoot_m"] = arrival ? json(overshoot) : json(nullptr);
+      leg["arrival_by"] = arrival ? json(arrival_by) : json(nullptr);
+      leg["no_arrival"] = arrival ? json(nullptr) : json(no_arrival);
+      leg["arrival_distance_m"] = number_or_null(arrival_distance);
+      leg["overshoot_m"] = number_or_null(overshoot);
       leg["velocity_error_mps"] = number_or_null(velocity_error);
       leg["min_distance_m"] = number_or_null(min_distance);
       m["legs"].push_back(leg);
     }
+    if (m["legs"].empty() && m["no_legs"] == "") m["no_legs"] = "guidance/status never reported flying plan " + std::to_string(plan.plan_id());
 
     // Laps: from heading for waypoint loop_start in one lap to heading for it in the next (or done).
     std::vector<std::int64_t> lap_starts;
@@ -314,6 +375,125 @@ json metric_at(const json& metrics, const std::string& path) {
     }
   }
   return *cur;
+}
+
+std::string format_value(const json& v, int digits, const std::string& unit) {
+  if (!v.is_number()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v.get<double>());
+  return unit.empty() ? std::string(buf) : std::string(buf) + " " + unit;
+}
+
+std::string display_path(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p = fs::path(path).lexically_normal();
+  std::error_code ec;
+  const fs::path abs = fs::absolute(p, ec);
+  if (ec) return p.string();
+  const fs::path rel = abs.lexically_normal().lexically_relative(fs::current_path(ec));
+  if (!ec && !rel.empty() && *rel.begin() != "..") return rel.string();
+  return abs.lexically_normal().string();
+}
+
+namespace {
+
+json field(const json& o, const char* key) { return o.is_object() && o.contains(key) ? o[key] : json(); }
+
+std::string text_or(const json& v, const std::string& fallback) { return v.is_string() ? v.get<std::string>() : fallback; }
+
+std::string leg_line(const json& leg) {
+  std::ostringstream out;
+  const json from = field(leg, "from");
+  out << "  leg " << (from.is_string() ? from.get<std::string>() : from.dump()) << " -> " << field(leg, "to").dump();
+  if (field(leg, "lap").is_number() && field(leg, "lap").get<int>() > 0) out << " (lap " << field(leg, "lap").dump() << ")";
+  out << ": ";
+  const json toa = field(leg, "time_of_arrival_s");
+  if (!toa.is_number()) {
+    out << "arrival - (" << text_or(field(leg, "no_arrival"), "no reason recorded") << ")";
+    return out.str() + "\n";
+  }
+  const std::string by = text_or(field(leg, "arrival_by"), "");
+  out << "arrival " << format_value(toa, 2, "s");
+  if (by == "tolerance") out << " (within tolerance)";
+  if (by == "plane") out << " (crossed the plane)";
+  if (by == "guidance") out << " (reached, " << format_value(field(leg, "arrival_distance_m"), 2, "m") << " off)";
+  out << ", overshoot " << format_value(field(leg, "overshoot_m"), 2, "m") << ", velocity error "
+      << format_value(field(leg, "velocity_error_mps"), 2, "m/s") << ", closest "
+      << format_value(field(leg, "min_distance_m"), 2, "m");
+  return out.str() + "\n";
+}
+
+}  // namespace
+
+std::string format_summary(const json& m) {
+  std::ostringstream out;
+  out << text_or(field(m, "outcome"), "unknown");
+  const std::string detail = text_or(field(m, "outcome_detail"), "");
+  if (!detail.empty()) out << " (" << detail << ")";
+  out << ", sim " << format_value(field(m, "sim_time_s"), 2, "s") << " in " << format_value(field(m, "wall_time_s"), 2, "s")
+      << " wall\n";
+  const json legs = field(m, "legs");
+  if (!legs.is_array() || legs.empty()) {
+    out << "  no legs: " << text_or(field(m, "no_legs"), "none recorded") << "\n";
+    return out.str();
+  }
+  const json laps = field(m, "laps");
+  const std::size_t loop_start = field(field(m, "plan"), "loop_start").is_number()
+                                     ? field(field(m, "plan"), "loop_start").get<std::size_t>()
+                                     : 0;
+  std::uint64_t last_lap = 0;
+  for (const auto& l : legs) {
+    if (field(l, "lap").is_number_unsigned()) last_lap = std::max(last_lap, field(l, "lap").get<std::uint64_t>());
+  }
+  const bool circuit = (laps.is_array() && !laps.empty()) || last_lap > 0;
+  if (!circuit) {
+    for (const auto& l : legs) out << leg_line(l);
+    return out.str();
+  }
+  // A circuit: the legs flown once, the lap table, the legs of the last lap, and what is
+  // missing among the legs in between.
+  std::size_t hidden = 0, hidden_without = 0;
+  std::string last_lap_lines;
+  for (const auto& l : legs) {
+    const std::uint64_t lap = field(l, "lap").is_number_unsigned() ? field(l, "lap").get<std::uint64_t>() : 0;
+    const bool once = lap == 0 && field(l, "to").is_number_unsigned() && field(l, "to").get<std::size_t>() < loop_start;
+    if (once) {
+      out << leg_line(l);
+    } else if (lap == last_lap) {
+      last_lap_lines += leg_line(l);
+    } else {
+      ++hidden;
+      if (!field(l, "time_of_arrival_s").is_number()) ++hidden_without;
+    }
+  }
+  if (laps.is_array() && !laps.empty()) {
+    out << "  lap  time     closest approach per waypoint\n";
+    for (const auto& l : laps) {
+      char head[64];
+      std::snprintf(head, sizeof head, "  %-4s %-8s ", field(l, "lap").dump().c_str(),
+                    format_value(field(l, "lap_time_s"), 2, "s").c_str());
+      out << head;
+      const json mins = field(l, "min_distance_m");
+      std::string list;
+      if (mins.is_array()) {
+        for (const auto& d : mins) list += (list.empty() ? "" : " ") + format_value(d, 2, "");
+      }
+      out << list << " m\n";
+    }
+  } else {
+    out << "  no finished lap\n";
+  }
+  out << "  last lap (" << last_lap << "):\n" << last_lap_lines;
+  if (hidden > 0) {
+    out << "  " << hidden << " legs of earlier laps in metrics.json";
+    if (hidden_without) {
+      out << ", " << hidden_without << " of them without arrival";
+    } else {
+      out << ", every one with an arrival";
+    }
+    out << "\n";
+  }
+  return out.str();
 }
 
 }  // namespace swiftlet::report
