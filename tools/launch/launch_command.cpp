@@ -21,6 +21,8 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--set", o->set, "component.key=value parameter override (repeatable)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));
   cmd->add_flag("--quiet", o->quiet, "no progress line");
+  cmd->add_flag_callback("--no-report", [o] { o->report = false; },
+                         "write metrics.json only: no plots or report.html (`swiftlet report DIR` draws them later)");
   cmd->add_option("--rt-priority", o->rt_priority,
                   "SCHED_FIFO priority (1-99) for every component but the recorder; 0: the default scheduler")
       ->check(CLI::Range(0, 99));

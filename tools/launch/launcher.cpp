@@ -734,7 +734,7 @@ int Launcher::finish() {
     rec.set_meta("flightplan", s_.flightplan);
     for (const auto& e : events_) rec.add_event(e.t_ns, e.kind, e.detail);
   }
-  return report::finish_run(out_, s_, o_.quiet);
+  return report::finish_run(out_, s_, o_.quiet, o_.report);
 }
 
 }  // namespace

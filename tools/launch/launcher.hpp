@@ -21,6 +21,7 @@ struct LaunchOptions {
   bool rt_chain = false;                 // rt_priority for plant and mocap, one more per stage downstream
   std::string cpus;                      // CPU list for every component but the recorder (empty: any)
   bool compose = false;                  // components on threads of the launcher, not processes
+  bool report = true;                    // false: metrics.json only, no plots or report.html
 };
 
 /// Runs a scenario end to end and returns the exit code: 0 when it completed and every

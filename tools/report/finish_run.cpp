@@ -5,12 +5,26 @@
 #include "tools/report/run_data.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
 namespace swiftlet::report {
 
 using nlohmann::json;
+
+namespace {
+// An expectation's value as the summary prints it: numbers to 4 significant digits.
+std::string shown(const json& v) {
+  if (v.is_null()) return "- (no value)";
+  if (v.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+    return buf;
+  }
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+}  // namespace
 
 std::vector<ExpectationResult> check_expectations(const launch::Scenario& s, const json& metrics) {
   std::vector<ExpectationResult> out;
@@ -48,7 +62,7 @@ json metrics_for_run(const RunData& run, std::uint64_t undecodable, const launch
   return metrics;
 }
 
-int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet) {
+int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet, bool report) {
   recorder::Recording rec(run_dir + "/recording.sqlite", recorder::Recording::Mode::ReadOnly);
   std::uint64_t undecodable = 0;
   const RunData run = load_run(rec, &undecodable);
@@ -56,18 +70,20 @@ int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet
   const auto results = check_expectations(s, metrics);
   std::ofstream(run_dir + "/metrics.json") << metrics.dump(2) << "\n";
   // The metrics decide the exit code; a report that cannot be drawn must not change it.
-  try {
-    const ReportResult r = build_report(run_dir, metrics, ReportOptions{});
-    if (!r.plots_missing.empty()) std::cerr << "launch: report without plots: " << r.plots_missing << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "launch: no report: " << e.what() << "\n";
+  if (report) {
+    try {
+      const ReportResult r = build_report(run_dir, metrics, ReportOptions{});
+      if (!r.plots_missing.empty()) std::cerr << "launch: report without plots: " << r.plots_missing << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "launch: no report: " << e.what() << "\n";
+    }
   }
 
   const std::string outcome = metrics["outcome"];
   if (!quiet || outcome != "completed") {
     std::cerr << "launch: " << format_summary(metrics);
     for (const auto& r : results) {
-      std::cerr << "  expect " << r.metric << " " << r.wanted << ": got " << (r.got == "null" ? "- (no value)" : r.got)
+      std::cerr << "  expect " << r.metric << " " << r.wanted << ": got " << shown(metric_at(metrics, r.metric))
                 << (r.held ? "  ok" : "  FAILED") << "\n";
     }
     std::cerr << "launch: run directory " << display_path(run_dir) << "\n";

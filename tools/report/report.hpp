@@ -24,10 +24,10 @@ std::vector<ExpectationResult> check_expectations(const launch::Scenario& s, con
 /// becomes "failed-expectation"). Without a scenario "expectations" is an empty array.
 nlohmann::json metrics_for_run(const RunData& run, std::uint64_t undecodable, const launch::Scenario* s);
 
-/// After a launch: metrics.json (with the expectations' results), plots and report.html in
-/// run_dir; prints a summary; returns the launcher's exit code (0: completed and every
-/// expectation held).
-int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet);
+/// After a launch: metrics.json (with the expectations' results), and unless `report` is false
+/// plots and report.html, in run_dir; prints a summary; returns the launcher's exit code (0:
+/// completed and every expectation held).
+int finish_run(const std::string& run_dir, const launch::Scenario& s, bool quiet, bool report = true);
 
 struct ReportOptions {
   std::string gnuplot = "gnuplot";  // executable, looked up in PATH when it has no '/'
