@@ -141,3 +141,19 @@ add_test(NAME scenario.estimator-failover
     --out ${CMAKE_BINARY_DIR}/test-runs/estimator-failover)
 set_tests_properties(scenario.estimator-failover PROPERTIES LABELS scenario TIMEOUT 300)
 set_tests_properties(scenario.failsafe-setpoints PROPERTIES RUN_SERIAL TRUE)  # real time, see realtime_smoke
+
+# Issue 14's acceptance check: the six Table III primitives with every controller and seeds 1 to
+# 10 have a time of arrival, overshoot and velocity error on their last leg; every reached
+# waypoint of the rectangle has one (domains 77-79, 94). Composed lockstep, no plots: about
+# 2 s a flight, one test per controller so that ctest -j runs them side by side.
+add_executable(test_arrival_coverage test_arrival_coverage.cpp)
+target_link_libraries(test_arrival_coverage PRIVATE swiftlet_common nlohmann_json::nlohmann_json GTest::gtest
+  GTest::gtest_main swiftlet_warnings swiftlet_root_include)
+target_compile_definitions(test_arrival_coverage PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SWIFTLET_TEST_RUNS="${CMAKE_BINARY_DIR}/test-runs")
+add_dependencies(test_arrival_coverage swiftlet_cli)
+foreach(part PrimitivesBangbang PrimitivesBangbangComp PrimitivesPid Rectangle)
+  add_test(NAME scenario.arrival_coverage.${part}
+    COMMAND test_arrival_coverage --gtest_filter=ArrivalCoverage.${part})
+  set_tests_properties(scenario.arrival_coverage.${part} PROPERTIES LABELS scenario TIMEOUT 600)
+endforeach()
