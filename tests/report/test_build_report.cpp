@@ -55,6 +55,8 @@ TEST(BuildReport, WritesThePageAndThePlots) {
   EXPECT_NE(html.find("flightplan-done"), std::string::npos);                        // events table
   EXPECT_NE(html.find("sim/truth"), std::string::npos);                              // topics table
   EXPECT_NE(html.find("legs[1].overshoot_m"), std::string::npos);                    // expectations table
+  EXPECT_NE(html.find("within 0.05 m of the target"), std::string::npos);            // the arrival rule, its tolerance
+  EXPECT_NE(html.find("<td>tolerance</td>"), std::string::npos);                     // how each leg arrived
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
@@ -112,9 +114,11 @@ TEST(BuildReport, ToleratesSparseMetrics) {
     msg::Flightplan p;
     w.add(topics::kFlightplan, p, 0, 0);
   }
-  const ReportResult r = build_report(dir, json{{"outcome", 3}, {"legs", "x"}, {"topics", json::array()}}, ReportOptions{});
+  const ReportResult r = build_report(
+      dir, json{{"outcome", 3}, {"legs", "x"}, {"topics", json::array()}, {"no_legs", "no ground truth"}}, ReportOptions{});
   EXPECT_FALSE(r.plots_missing.empty());
   EXPECT_NE(read(dir + "/report.html").find("<h2>Outcome</h2>"), std::string::npos);
+  EXPECT_NE(read(dir + "/report.html").find("No legs were flown: no ground truth."), std::string::npos);
 }
 
 TEST(BuildReport, OpensInHeadlessChromium) {

@@ -301,19 +301,37 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   h << "<h2>Legs</h2>\n";
   const json legs = get(m, "legs");
   if (legs.is_array() && !legs.empty()) {
-    const char* cols[] = {"from", "to", "lap", "start_s", "length_m", "time_of_arrival_s", "overshoot_m",
-                          "velocity_error_mps", "min_distance_m"};
+    const json tol = get(get(m, "metric_params"), "arrival_tolerance_m");
+    h << "<p>Time of arrival, from the start of the leg: for a rest waypoint (speed 0) the first instant the "
+         "vehicle is within " << (tol.is_number() ? cell(tol) : std::string("the tolerance")) << " m of the target "
+         "(<i>tolerance</i>) or past the plane through it perpendicular to the leg (<i>plane</i>), whichever comes "
+         "first; for a pass-through waypoint, and for a rest waypoint that guidance counted reached before either, the "
+         "instant guidance counted it reached (<i>guidance</i>: guidance/status moved on or reported the plan done). "
+         "Overshoot: the farthest past that plane from the arrival to the end of the leg, 0 for an approach that "
+         "never crosses it. Velocity error: |speed - waypoint speed| at the arrival. A leg never reached has no "
+         "arrival and says why. Definitions: docs/metrics.md.</p>\n";
+    const char* cols[] = {"from", "to", "lap", "start_s", "length_m", "time_of_arrival_s", "arrival_by",
+                          "overshoot_m", "velocity_error_mps", "min_distance_m"};
     h << "<table>\n<tr>";
     for (const char* c : cols) h << "<th>" << c << "</th>";
     h << "</tr>\n";
     for (const auto& l : legs) {
       h << "<tr>";
-      for (const char* c : cols) h << "<td>" << cell(get(l, c)) << "</td>";
+      for (const char* c : cols) {
+        const json v = get(l, c);
+        if (std::string(c) == "time_of_arrival_s" && v.is_null() && get(l, "no_arrival").is_string()) {
+          h << "<td>&ndash; (" << html_escape(l["no_arrival"].get<std::string>()) << ")</td>";
+        } else {
+          h << "<td>" << cell(v) << "</td>";
+        }
+      }
       h << "</tr>\n";
     }
     h << "</table>\n";
   } else {
-    h << "<p>No legs were flown.</p>\n";
+    const json why = get(m, "no_legs");
+    h << "<p>No legs were flown" << (why.is_string() && !why.get<std::string>().empty() ? ": " + html_escape(why.get<std::string>()) : std::string())
+      << ".</p>\n";
   }
 
   h << "<h2>Laps</h2>\n";

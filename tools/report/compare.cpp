@@ -214,8 +214,11 @@ std::string compare_html(const CompareTable& t, const std::vector<OrderResult>& 
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>swiftlet compare</title>\n<style>"
     << kReportCss << "</style>\n</head>\n<body>\n<h1>Comparison of " << dirs.size() << " runs</h1>\n";
-  h << "<p>Leg metrics are those of each run's last leg (legs[-1], the manoeuvre of a rest-to-rest primitive); "
-       "the lap time is the mean over all laps. A cell is the mean and the number of values.</p>\n";
+  h << "<p>Leg metrics are those of each run's last leg (legs[-1], the manoeuvre of a rest-to-rest primitive), "
+       "as metrics.json defines them (docs/metrics.md): the time of arrival at a rest waypoint is the first instant "
+       "within the arrival tolerance of the target or past its plane; overshoot and velocity error are taken from "
+       "that instant. The lap time is the mean over all laps. A cell is the mean and the number of values; "
+       "\"without\" counts runs whose last leg has no value (never reached).</p>\n";
   h << "<table>\n<tr><th class=\"l\"></th>";
   for (const auto& m : t.manoeuvres) h << "<th>" << html_escape(m) << "</th>";
   h << "</tr>\n";

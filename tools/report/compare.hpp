@@ -5,7 +5,8 @@
 // manoeuvre (metrics.json "scenario"); a cell is the mean over the runs with a value and their
 // count, "1.38 (n=4)". The leg metrics (time of arrival, overshoot, velocity error) are those of
 // the LAST leg of each run (legs[-1]): in a rest-to-rest primitive the legs before it are the
-// take-off, so the last leg is the manoeuvre itself. The lap time is the mean over every lap of
+// take-off, so the last leg is the manoeuvre itself. Their definitions are compute_metrics's
+// (tools/report/metrics.hpp, docs/metrics.md): compare only averages metrics.json. The lap time is the mean over every lap of
 // every run of the manoeuvre (n counts laps); its row group is shown only when a run has laps.
 
 #include <nlohmann/json.hpp>
