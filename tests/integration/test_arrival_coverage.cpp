@@ -45,13 +45,21 @@ fs::path out_root() { return fs::path(SWIFTLET_TEST_RUNS) / "arrival-coverage"; 
 
 void every_primitive_last_leg(const std::string& controller, const char* domain) {
   const auto t0 = std::chrono::steady_clock::now();
-  int flights = 0;
+  int flights = 0, retried = 0;
   for (const char* primitive : {"forward", "backward", "sideways", "forward-sideways", "forward-up", "forward-down"}) {
     for (int seed = 1; seed <= 10; ++seed) {
       const std::string name = std::string(primitive) + "-" + controller + "-" + std::to_string(seed);
       std::string log;
-      const nlohmann::json m = fly(primitive, controller, seed, domain, out_root() / "primitives" / name, &log);
+      nlohmann::json m = fly(primitive, controller, seed, domain, out_root() / "primitives" / name, &log);
       ++flights;
+      // What is checked here is the metric, not the launcher: a composed lockstep flight on a
+      // loaded machine has once aborted at take-off with samples lost in delivery ("received
+      // 1258 of 2299 samples published before this tick"); such a flight is flown again, once.
+      if (m.is_object() && m["outcome"] == "aborted") {
+        std::cout << name << " aborted (" << m["outcome_detail"] << "), flying it again\n";
+        ++retried;
+        m = fly(primitive, controller, seed, domain, out_root() / "primitives" / name, &log);
+      }
       ASSERT_TRUE(m.is_object()) << name << ": no metrics.json\n" << log;
       ASSERT_TRUE(m["legs"].is_array() && !m["legs"].empty()) << name << ": no legs, " << m["no_legs"] << "\n" << log;
       const nlohmann::json& last = m["legs"].back();
@@ -62,7 +70,8 @@ void every_primitive_last_leg(const std::string& controller, const char* domain)
     }
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "ArrivalCoverage: " << flights << " " << controller << " flights in " << wall_s << " s\n";
+  std::cout << "ArrivalCoverage: " << flights << " " << controller << " flights in " << wall_s << " s, " << retried
+            << " flown again after an abort\n";
 }
 
 TEST(ArrivalCoverage, PrimitivesBangbang) { every_primitive_last_leg("bangbang", "77"); }
