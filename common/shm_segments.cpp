@@ -1,9 +1,12 @@
 #include "common/shm_segments.hpp"
 
+#include <sys/statvfs.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 namespace swiftlet {
 
@@ -41,6 +44,23 @@ std::size_t remove_data_sharing_segments(pid_t pid, int participant_id, const st
     if (fs::remove(entry.path(), ec)) ++removed;
   }
   return removed;
+}
+
+std::string shm_space_error(std::uint64_t need_bytes, const std::string& dir) {
+  struct statvfs st{};
+  if (statvfs(dir.c_str(), &st) != 0) {
+    return dir + " is missing: Fast DDS keeps its shared-memory transport and data-sharing pools there; mount a " +
+           "tmpfs of at least " + std::to_string(need_bytes >> 20) + " MB on it (mount -t tmpfs -o size=2g tmpfs " +
+           dir + "), or run with --compose, which needs none";
+  }
+  const std::uint64_t free_bytes = static_cast<std::uint64_t>(st.f_bavail) * st.f_frsize;
+  if (free_bytes >= need_bytes) return {};
+  std::ostringstream m;
+  m << dir << " has " << (free_bytes >> 20) << " MB free and a launch of separate processes needs about "
+    << (need_bytes >> 20) << " MB there (Fast DDS data-sharing pools; past the mount's size a process dies by "
+    << "SIGBUS): grow it (mount -o remount,size=2g " << dir << "; in Docker, --shm-size=2g), end other "
+    << "launches, or run with --compose, which needs none";
+  return m.str();
 }
 
 }  // namespace swiftlet

@@ -37,5 +37,23 @@ TEST(ShmSegments, RemovesOnlyThoseOfTheDeadParticipant) {
   EXPECT_EQ(remove_data_sharing_segments(10980, 4, (dir / "missing").string()), 0u);
 }
 
+TEST(ShmSpace, EnoughFreeSpaceSaysNothing) {
+  EXPECT_EQ(shm_space_error(1, ::testing::TempDir()), "");
+}
+
+TEST(ShmSpace, TooLittleNamesTheDirectoryTheSizesAndTheFix) {
+  const std::string dir = ::testing::TempDir();
+  const std::string e = shm_space_error(std::uint64_t{1} << 60, dir);  // an exbibyte: no disk has it free
+  EXPECT_NE(e.find(dir + " has "), std::string::npos) << e;
+  EXPECT_NE(e.find("needs about " + std::to_string((std::uint64_t{1} << 60) >> 20) + " MB"), std::string::npos) << e;
+  EXPECT_NE(e.find("--shm-size"), std::string::npos) << e;
+  EXPECT_NE(e.find("--compose"), std::string::npos) << e;
+}
+
+TEST(ShmSpace, AMissingDirectoryIsNamed) {
+  const std::string e = shm_space_error(1, "/nonexistent/swiftlet-shm");
+  EXPECT_NE(e.find("/nonexistent/swiftlet-shm is missing"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace swiftlet

@@ -177,5 +177,20 @@ FAKE_UID=1000 run_script
 check "sudo: status 0" test "$rc" -eq 0
 check "sudo: apt-get install goes through sudo" has "sudo apt-get install -y -q --no-install-recommends ${wanted[$((n - 1))]}" "$calls"
 
+# 8. ./swiftlet test on a machine whose /dev/shm is Docker's default 64 MB: refused before the
+# build (no cmake is on this PATH, so a build would fail with another message), with the fix named.
+prepare small_shm "$n"
+cat >"$case_dir/bin/df" <<'EOF'
+#!/usr/bin/env bash
+echo "Filesystem 1048576-blocks Used Available Capacity Mounted on"
+echo "shm 64 0 64 0% /dev/shm"
+EOF
+chmod +x "$case_dir/bin/df"
+out="$(PATH="$case_dir/bin" bash "$script" test 2>&1)"; rc=$?
+check "small /dev/shm: non-zero status" test "$rc" -ne 0
+check "small /dev/shm: says how much it has and how to grow it" has "/dev/shm has 64 MB free" "$out"
+check "small /dev/shm: names Docker's option" has "--shm-size=2g" "$out"
+check "small /dev/shm: stops before the build" lacks "building" "$out"
+
 echo "install: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

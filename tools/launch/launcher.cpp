@@ -742,6 +742,12 @@ int Launcher::finish() {
 int run_launch(const LaunchOptions& options) {
   try {
     Scenario s = load_scenario(resolve_deploy_path(options.scenario));
+    if (!options.compose) {
+      if (const std::string e = shm_space_error(); !e.empty()) {
+        std::cerr << "launch: " << e << "\n";
+        return params::kParamErrorExitCode;
+      }
+    }
     return Launcher(std::move(s), options).run();
   } catch (const params::ParamError& e) {
     std::cerr << "launch: " << e.what() << "\n";
