@@ -65,6 +65,7 @@ endfunction()
 
 add_subdirectory(idl)
 add_subdirectory(common)
+add_subdirectory(vehicle)
 add_subdirectory(sim)
 add_subdirectory(components)
 add_subdirectory(tools)

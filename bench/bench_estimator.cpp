@@ -12,7 +12,7 @@ using namespace swiftlet::estimator;
 constexpr std::int64_t kImuNs = 1'953'125;
 
 struct Rig {
-  StateEstimator est{EstimatorParams{}, VehicleModel{}};
+  StateEstimator est{EstimatorParams{}, VehicleModel::of(swiftlet::vehicle::VehicleParams{})};
   std::int64_t t = 0;
   std::uint64_t seq = 0;
   Rig() {

@@ -21,6 +21,7 @@ LegState leg() {
 
 void run_plan(benchmark::State& state, SolverKind kind, bool compensate) {
   PlanSettings s;
+  s.vehicle = VehicleParams::of(swiftlet::vehicle::VehicleParams{});
   if (compensate) s.compensation = TransitionCompensationParams{};
   LegState l = leg();
   int evals = 0;
@@ -39,7 +40,7 @@ void BM_FullSolveCompensated(benchmark::State& st) { run_plan(st, SolverKind::Cl
 void BM_FullSolveCompensatedBisection(benchmark::State& st) { run_plan(st, SolverKind::Bisection, true); }
 
 void BM_PidUpdate(benchmark::State& state) {
-  PidController c(PidParams{}, AltitudeParams{}, VehicleParams{});
+  PidController c(PidParams{}, AltitudeParams{}, VehicleParams::of(swiftlet::vehicle::VehicleParams{}));
   GuidanceState s;
   s.v_WB_W = {2.0, 0.1, 0.0};
   Target t;
@@ -54,7 +55,9 @@ void BM_PidUpdate(benchmark::State& state) {
 }
 
 void BM_BangBangControllerUpdate(benchmark::State& state) {
-  BangBangController c(GuidanceParams{});
+  GuidanceParams gp;
+  gp.vehicle = VehicleParams::of(swiftlet::vehicle::VehicleParams{});
+  BangBangController c(gp);
   GuidanceState s;
   s.v_WB_W = {3.0, 0.5, 0.0};
   Target t;

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
     LegState l;
     l.p_BT_L = {10.0, 2.0};
     l.v_WB_L = {3.0, 0.5};
-    const PlanSettings s;
+    PlanSettings s;
+    s.vehicle = VehicleParams::of(swiftlet::vehicle::VehicleParams{});
     for (auto [name, kind] : {std::pair{"FullSolveClosedForm", SolverKind::ClosedForm},
                               std::pair{"FullSolveBisectionBaseline", SolverKind::Bisection}}) {
       out[name] = time_calls(n, [&, kind = kind] {
@@ -68,7 +69,7 @@ int main(int argc, char** argv) {
         benchmark::DoNotOptimize(p);
       });
     }
-    PidController c(PidParams{}, AltitudeParams{}, VehicleParams{});
+    PidController c(PidParams{}, AltitudeParams{}, VehicleParams::of(swiftlet::vehicle::VehicleParams{}));
     GuidanceState st;
     st.v_WB_W = {2.0, 0.1, 0.0};
     Target t;
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
   {
     using namespace swiftlet;
     const sim::VehicleParams vp;
-    attitude::IndiController ctrl{attitude::IndiParams{}};
+    attitude::IndiController ctrl{attitude::IndiParams{}, vp};
     ctrl.reset(Eigen::Vector4d::Constant(vp.hover_rotor_speed_radps()));
     attitude::AttitudeSetpoint sp;
     sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
   {
     using namespace swiftlet::estimator;
     constexpr std::int64_t kImuNs = 1'953'125;
-    StateEstimator est{EstimatorParams{}, VehicleModel{}};
+    StateEstimator est{EstimatorParams{}, VehicleModel::of(swiftlet::vehicle::VehicleParams{})};
     std::int64_t t = 0;
     std::uint64_t seq = 0;
     auto imu = [&] {

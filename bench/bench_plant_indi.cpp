@@ -16,7 +16,7 @@ using swiftlet::sim::VehicleParams;
 
 void BM_IndiUpdate(benchmark::State& state) {
   const VehicleParams vp;
-  IndiController ctrl{IndiParams{}};
+  IndiController ctrl{IndiParams{}, vp};
   ctrl.reset(Eigen::Vector4d::Constant(vp.hover_rotor_speed_radps()));
   AttitudeSetpoint sp;
   sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));

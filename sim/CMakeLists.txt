@@ -1,8 +1,7 @@
 # Plant library: rigid body, rotors, drag, ground, IMU. Eigen and the standard library only.
 add_library(swiftlet_sim STATIC
-  vehicle_params.cpp
   plant.cpp
   imu.cpp)
-target_link_libraries(swiftlet_sim PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_sim PUBLIC swiftlet_vehicle Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
 swiftlet_component(plant TARGET swiftlet_plant SOURCES plant_node.cpp LIBS swiftlet_sim)

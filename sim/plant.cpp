@@ -67,7 +67,7 @@ Plant::Vec17 Plant::derivative(const Vec17& x) const {
   Eigen::Vector3d tau_B = tau_dist_B_;
   double h_rotors_z = 0.0;  // angular momentum of the rotors relative to the body, along z_B
   for (int i = 0; i < 4; ++i) {
-    const double s = kRotorSpin[static_cast<std::size_t>(i)];
+    const double s = params_.rotor_spin[i];
     tau_B += params_.rotor_position_B_m(i).cross(Eigen::Vector3d(0.0, 0.0, -rotor_T[i]));
     tau_B.z() -= s * (params_.rotor_torque_coefficient * rotor_w[i] * rotor_w[i] +
                       params_.rotor_inertia_kgm2 * rotor_wdot[i]);

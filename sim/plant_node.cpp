@@ -8,6 +8,7 @@
 #include "sim/imu.hpp"
 #include "sim/plant.hpp"
 #include "sim/plant_node_params.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <cmath>
 
@@ -26,16 +27,12 @@ class PlantNode {
     imu_pub_ = ctx.node.publisher<msg::ImuSample>(topics::kImu, "sensor");
     cmd_sub_ = ctx.node.subscriber<msg::MotorCommand>(topics::kMotorCommand, "command");
     ctx.executor.add_periodic("plant", p.rate_hz, [this](std::int64_t t) { tick(t); });
-    ctx.log->info("vehicle {}: mass {} kg, hover rotor speed {:.1f} rad/s, max T/W {:.2f}", p.vehicle_file,
-                  plant_.params().mass_kg, plant_.params().hover_rotor_speed_radps(),
-                  plant_.params().max_thrust_to_weight());
+    ctx.log->info("{}", vehicle::summary(p.vehicle_file, plant_.params()));
   }
 
  private:
   static VehicleParams load_vehicle(const PlantNodeParams& p) {
-    VehicleParams v;
-    params::load_file(v, resolve_deploy_path(p.vehicle_file));
-    return v;
+    return vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file));
   }
 
   void take_commands(std::int64_t now_ns) {

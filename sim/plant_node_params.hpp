@@ -1,5 +1,6 @@
 #pragma once
 #include "sim/imu.hpp"
+#include "vehicle/vehicle.hpp"
 
 #include <Eigen/Core>
 
@@ -9,7 +10,7 @@ namespace swiftlet::sim {
 
 /// Parameters of the plant process (the vehicle itself is in its own file).
 struct PlantNodeParams {
-  std::string vehicle_file = "vehicles/bebop.yaml";     // path, relative to the working dir or deploy/
+  std::string vehicle_file = vehicle::kDefaultVehicleFile;  // path, relative to the working dir or deploy/
   double rate_hz = 512.0;                               // Hz, loop rate: one IMU and truth sample per tick
   int substeps = 4;                                     // RK4 steps per tick
   double motor_timeout_s = 0.5;                         // s, without a motor command for this long the rotors idle
@@ -19,7 +20,7 @@ struct PlantNodeParams {
 
   template <class V>
   void visit(V& v) {
-    v.text("vehicle_file", vehicle_file, "vehicle parameter file, e.g. vehicles/bebop.yaml");
+    v.text("vehicle_file", vehicle_file, "vehicle file the plant flies (deploy/vehicles/*.yaml; every key required)");
     v.number("rate_hz", rate_hz, 50.0, 8000.0, "Hz, plant loop rate; IMU and truth are published every tick");
     v.number("substeps", substeps, 1, 64, "RK4 integration steps per tick");
     v.number("motor_timeout_s", motor_timeout_s, 0.01, 10.0, "s, rotors idle when no motor command arrives for this long");

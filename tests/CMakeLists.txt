@@ -11,6 +11,7 @@ endfunction()
 
 add_subdirectory(common)
 add_subdirectory(sim)
+add_subdirectory(vehicle)
 add_subdirectory(attitude)
 add_subdirectory(guidance)
 add_subdirectory(integration)

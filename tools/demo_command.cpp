@@ -9,6 +9,7 @@
 #include "common/signals.hpp"
 #include "common/time.hpp"
 #include "sim/vehicle_params.hpp"
+#include "vehicle/vehicle_file.hpp"
 #include "tools/attitude_steps.hpp"
 #include "tools/launch/launcher.hpp"
 #include "tools/report/compare.hpp"
@@ -31,7 +32,7 @@ struct DemoOptions {
   bool steps = false;           // the attitude-step flight instead of the rectangle comparison
   std::string scenario = "scenarios/rectangle.yaml";
   std::string sequence = "sequences/attitude_steps.yaml";
-  std::string vehicle = "vehicles/bebop.yaml";
+  std::string vehicle;  // empty: the scenario's (comparison demo) or vehicles/bebop.yaml (--steps)
   std::string out_dir;
   int domain = -1;
   bool check = false;
@@ -78,13 +79,15 @@ int run_rectangle_demo(const DemoOptions& o) {
   return rc;
 }
 
-int run_demo(const DemoOptions& o) {
-  if (!o.steps) return run_rectangle_demo(o);
+int run_demo(const DemoOptions& options) {
+  if (!options.steps) return run_rectangle_demo(options);
+  DemoOptions o = options;
+  if (o.vehicle.empty()) o.vehicle = vehicle::kDefaultVehicleFile;
   StepSequence seq;
   sim::VehicleParams vehicle;
   try {
     seq = load_sequence(resolve_deploy_path(o.sequence));
-    params::load_file(vehicle, resolve_deploy_path(o.vehicle));
+    vehicle = vehicle::load_vehicle_file(resolve_deploy_path(o.vehicle));
   } catch (const params::ParamError& e) {
     std::cerr << "demo: " << e.what() << "\n";
     return params::kParamErrorExitCode;
@@ -113,6 +116,7 @@ int run_demo(const DemoOptions& o) {
   children.push_back(start("plant", plant_set));
   std::vector<std::string> attitude_set = o.attitude_set;
   attitude_set.insert(attitude_set.begin(), std::string("attitude_source=") + (o.estimator ? "estimator" : "truth"));
+  attitude_set.insert(attitude_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
   children.push_back(start("attitude", attitude_set));
   if (o.estimator) {
     children.push_back(start("mocap", {"mocap.rate_hz=" + std::to_string(o.mocap_rate_hz)}));
@@ -237,7 +241,7 @@ void add_demo_command(CLI::App& app) {
   cmd->add_flag("--steps", o->steps, "fly attitude steps over the plant and the INDI loop instead");
   cmd->add_option("--scenario", o->scenario, "scenario of the comparison demo");
   cmd->add_option("--sequence", o->sequence, "attitude-step sequence (YAML)");
-  cmd->add_option("--vehicle", o->vehicle, "vehicle parameter file");
+  cmd->add_option("--vehicle", o->vehicle, "vehicle file every component flies (default: the scenario's; with --steps vehicles/bebop.yaml)");
   cmd->add_option("--out", o->out_dir, "run directory (default: runs/demo-<time>)");
   cmd->add_option("--domain", o->domain, "DDS domain id (default: SWIFTLET_DOMAIN or 0)")->check(CLI::Range(0, 232));
   cmd->add_flag("--check", o->check, "exit non-zero when a step misses its max_error_deg");

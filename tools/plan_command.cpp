@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/params.hpp"
+#include "vehicle/vehicle_file.hpp"
 #include "components/guidance/bangbang.hpp"
 #include "components/guidance/leg.hpp"
 
@@ -43,22 +44,6 @@ Eigen::Vector2d parse_pair(const std::string& text, const char* what) {
   return {x, y};
 }
 
-// A number from the vehicle file; the first of `keys` present wins.
-double vehicle_number(const YAML::Node& root, const std::string& file, std::initializer_list<const char*> keys,
-                      bool required, double fallback) {
-  for (const char* k : keys) {
-    const YAML::Node n = root[k];
-    if (!n.IsDefined()) continue;
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw std::runtime_error(file + ": key '" + k + "' is not a number");
-    }
-  }
-  if (!required) return fallback;
-  throw std::runtime_error(file + ": missing key '" + *keys.begin() + "'");
-}
-
 std::string number(double x) {
   if (!std::isfinite(x)) return "null";
   char buf[32];
@@ -67,27 +52,17 @@ std::string number(double x) {
 }
 
 void run(const PlanOptions& o) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(o.vehicle);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(o.vehicle + ": cannot open the vehicle file");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(o.vehicle + ": not valid YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(o.vehicle + ": the vehicle file must be a map of keys to values");
-
+  const swiftlet::vehicle::VehicleParams vehicle = swiftlet::vehicle::load_vehicle_file(o.vehicle);
   g::PlanSettings s;
   g::VehicleParams& v = s.vehicle;
-  const bool has_mass = std::isfinite(o.mass), has_cd = std::isfinite(o.cd), has_tilt = std::isfinite(o.max_tilt_deg);
-  v.mass_kg = has_mass ? o.mass : vehicle_number(root, o.vehicle, {"mass_kg"}, true, 0.0);
-  v.drag_coefficient_kgps =
-      has_cd ? o.cd : vehicle_number(root, o.vehicle, {"drag_coefficient_kgps", "drag_coefficient"}, true, 0.0);
-  v.max_tilt_deg = has_tilt ? o.max_tilt_deg : vehicle_number(root, o.vehicle, {"max_tilt_deg"}, true, 0.0);
-  v.gravity_mps2 = vehicle_number(root, o.vehicle, {"gravity_mps2"}, true, 0.0);
-  v.max_thrust_to_weight = vehicle_number(root, o.vehicle, {"max_thrust_to_weight"}, false, v.max_thrust_to_weight);
-  const std::string err = swiftlet::params::check(v);
-  if (!err.empty()) throw std::runtime_error(o.vehicle + " (with command-line overrides): " + err);
+  v = g::VehicleParams::of(vehicle);
+  if (std::isfinite(o.mass)) v.mass_kg = o.mass;
+  if (std::isfinite(o.cd)) v.drag_coefficient_kgps = o.cd;
+  if (std::isfinite(o.max_tilt_deg)) v.max_tilt_deg = o.max_tilt_deg;
+  v.max_thrust_to_weight = vehicle.max_collective_thrust_N() / v.weight_n();
+  if (!(v.mass_kg > 0.0 && v.drag_coefficient_kgps > 0.0 && v.max_tilt_deg > 0.0 && v.max_tilt_deg < 89.0)) {
+    throw std::runtime_error(o.vehicle + " (with command-line overrides): --mass and --cd must be > 0, --max-tilt-deg in (0, 89)");
+  }
   if (!o.compensation.empty()) {
     g::TransitionCompensationParams c;
     swiftlet::params::load_file(c, o.compensation);

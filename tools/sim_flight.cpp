@@ -20,22 +20,11 @@ SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double
   c.vehicle = vehicle;
   c.vehicle.max_tilt_deg = max_tilt_deg;
 
-  guidance::VehicleParams& gv = c.guidance.vehicle;
-  gv.mass_kg = vehicle.mass_kg;
-  gv.drag_coefficient_kgps = vehicle.drag_coefficient_kgps;
-  gv.gravity_mps2 = vehicle.gravity_mps2;
-  gv.max_thrust_to_weight = vehicle.max_thrust_to_weight();
-  gv.max_tilt_deg = max_tilt_deg;
+  c.guidance.vehicle = guidance::VehicleParams::of(c.vehicle);
   c.guidance.controller = controller;
 
   const double tilt = max_tilt_deg * guidance::kDegToRad;
   c.indi.max_tilt_deg = std::acos(std::cos(tilt) * std::cos(tilt)) / guidance::kDegToRad;
-  c.indi.rotor_thrust_coefficient = vehicle.rotor_thrust_coefficient;
-  c.indi.rotor_speed_min_radps = vehicle.rotor_speed_min_radps;
-  c.indi.rotor_speed_max_radps = vehicle.rotor_speed_max_radps;
-  c.indi.actuator_time_constant_s = vehicle.rotor_time_constant_s;
-  c.indi.max_roll_pitch_rate_degps = vehicle.max_roll_pitch_rate_degps;
-  c.indi.max_yaw_rate_degps = vehicle.max_yaw_rate_degps;
   return c;
 }
 
@@ -43,7 +32,7 @@ SimFlight::SimFlight(const SimFlightConfig& config)
     : config_(config),
       plant_(config.vehicle),
       imu_(config.imu),
-      indi_(config.indi),
+      indi_(config.indi, config.vehicle),
       guidance_(guidance::make_controller(config.guidance)) {
   sim::PlantState s;
   s.p_WB = config.p_start_WB;

@@ -21,7 +21,7 @@ namespace swiftlet::tools {
 struct SimFlightConfig {
   sim::VehicleParams vehicle;         // the plant (deploy/vehicles/*.yaml)
   sim::ImuParams imu;                 // IMU noise; its seed makes a run reproducible
-  attitude::IndiParams indi;          // the attitude loop
+  attitude::IndiParams indi;          // the attitude loop (its model: from `vehicle`)
   guidance::GuidanceParams guidance;  // the controller under test (guidance.controller)
   double control_rate_hz = 512.0;     // Hz, IMU, INDI and guidance
   int plant_substeps = 4;             // -, plant RK4 steps per control period (2048 Hz)
@@ -29,11 +29,10 @@ struct SimFlightConfig {
   double yaw_start_rad = 0.0;                  // rad
 };
 
-/// A consistent configuration for `vehicle`: the guidance model takes mass, drag, gravity and
-/// thrust-to-weight from the plant, and max_tilt_deg (deg) is applied to the plant, the guidance
-/// model and INDI. INDI limits the TOTAL tilt of its setpoint, so it gets the tilt of both axes
-/// saturated at max_tilt_deg and never reshapes a command inside the guidance envelope. INDI keeps
-/// its effectiveness defaults (linearised for deploy/vehicles/bebop.yaml).
+/// A consistent configuration for `vehicle`: guidance and INDI build their models from the plant's
+/// vehicle (no model error), and max_tilt_deg (deg, at most the vehicle's) is applied to the plant,
+/// the guidance model and INDI. INDI limits the TOTAL tilt of its setpoint, so it gets the tilt of
+/// both axes saturated at max_tilt_deg and never reshapes a command inside the guidance envelope.
 SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double max_tilt_deg,
                                        const std::string& controller);
 

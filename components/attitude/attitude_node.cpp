@@ -12,7 +12,7 @@
 #include "common/time.hpp"
 #include "components/attitude/attitude_node_params.hpp"
 #include "components/attitude/indi_controller.hpp"
-#include "sim/vehicle_params.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,10 +25,10 @@ class AttitudeNode {
   AttitudeNode(ComponentContext& ctx, const AttitudeNodeParams& p)
       : ctx_(ctx),
         p_(p),
-        indi_(p.indi),
+        vehicle_(vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file))),
+        indi_(p.indi, vehicle_),
         arbiter_(s_to_ns(p.ownership_lease_s)),
         state_arbiter_(s_to_ns(p.ownership_lease_s)) {
-    params::load_file(vehicle_, resolve_deploy_path(p.vehicle_file));
     indi_.reset();
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
     setpoint_sub_ = ctx.node.subscriber<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
@@ -54,6 +54,10 @@ class AttitudeNode {
     } else {
       ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
     }
+    ctx.log->info("{}; INDI effectiveness_scale {}, max tilt {} deg, G1 roll {:.5g} pitch {:.5g} yaw {:.5g} "
+                  "rad/s^2 per rad/s (rotor 0)",
+                  vehicle::summary(p.vehicle_file, vehicle_), p.indi.effectiveness_scale, indi_.params().max_tilt_deg,
+                  indi_.params().g1_roll[0], indi_.params().g1_pitch[0], indi_.params().g1_yaw[0]);
     ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.rate_hz, p.attitude_source,
                   p.setpoint_timeout_s);
   }
@@ -195,7 +199,7 @@ class AttitudeNode {
 
   ComponentContext& ctx_;
   AttitudeNodeParams p_;
-  sim::VehicleParams vehicle_;
+  vehicle::VehicleParams vehicle_;
   IndiController indi_;
   OwnershipArbiter<msg::AttitudeSetpoint> arbiter_;
   OwnershipArbiter<msg::StateEstimate> state_arbiter_;

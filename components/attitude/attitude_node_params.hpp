@@ -14,7 +14,7 @@ struct AttitudeNodeParams {
   double setpoint_timeout_s = 0.05;                    // s, setpoints older than this are stale: level and hover
   double input_timeout_s = 0.05;                       // s, IMU/attitude older than this: hold the last command
   double ownership_lease_s = 0.02;                     // s, a setpoint or estimate writer silent this long loses ownership
-  std::string vehicle_file = "vehicles/bebop.yaml";    // for the hover thrust and thrust limit
+  std::string vehicle_file = vehicle::kDefaultVehicleFile;  // INDI's model, hover thrust and thrust limit
   FailsafeParams failsafe;
   IndiParams indi;
 
@@ -31,7 +31,7 @@ struct AttitudeNodeParams {
     v.number("ownership_lease_s", ownership_lease_s, 0.001, 5.0,
              "s, a guidance (setpoints) or estimator (estimates) not heard for this long loses its topic to the "
              "next strongest writer (hot standby)");
-    v.text("vehicle_file", vehicle_file, "vehicle parameter file (mass and thrust limit for the failsafe)");
+    v.text("vehicle_file", vehicle_file, "vehicle file INDI's effectiveness, rotor limits, hover thrust and failsafe are built from");
     v.group("failsafe", failsafe);
     v.group("indi", indi);
   }

@@ -33,22 +33,6 @@ double spread(const Eigen::Vector4d& u) { return u.maxCoeff() - u.minCoeff(); }
 
 }  // namespace
 
-std::string IndiParams::validate() const {
-  if (!(rotor_speed_min_radps < rotor_speed_max_radps)) {
-    return "key 'rotor_speed_min_radps': must be below rotor_speed_max_radps";
-  }
-  // The increment solve needs roll, pitch, yaw and thrust to be independent at any dt.
-  Eigen::Matrix4d B;
-  B << g1_roll.transpose(), g1_pitch.transpose(), (g1_yaw + g2_yaw / IndiController::kDtMax_s).transpose(),
-      Eigen::RowVector4d::Ones();
-  double row_norms = 1.0;
-  for (int i = 0; i < 4; ++i) row_norms *= B.row(i).norm();
-  if (!(std::abs(B.determinant()) > 1e-6 * row_norms)) {
-    return "keys 'g1_roll', 'g1_pitch', 'g1_yaw', 'g2_yaw': roll, pitch, yaw and thrust are not independent";
-  }
-  return {};
-}
-
 AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hover_thrust_N) {
   AttitudeSetpoint sp;
   const double yaw = usable(q_WB) ? heading_rad(q_WB.normalized()) : 0.0;
@@ -57,15 +41,15 @@ AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hov
   return sp;
 }
 
-IndiController::IndiController(const IndiParams& params)
-    : params_(params),
-      max_tilt_rad_(params.max_tilt_deg * kDegToRad),
-      max_rate_radps_(params.max_roll_pitch_rate_degps * kDegToRad, params.max_roll_pitch_rate_degps * kDegToRad,
-                      params.max_yaw_rate_degps * kDegToRad),
-      gyro_filter_(params.filter_cutoff_hz),
-      actuator_filter_(params.filter_cutoff_hz) {
-  g1_ << params.g1_roll.transpose(), params.g1_pitch.transpose(), params.g1_yaw.transpose();
-  g2_yaw_ = params.g2_yaw;
+IndiController::IndiController(const IndiParams& p, const vehicle::VehicleParams& v)
+    : params_(p.with_vehicle(v)),
+      max_tilt_rad_(params_.max_tilt_deg * kDegToRad),
+      max_rate_radps_(params_.max_roll_pitch_rate_degps * kDegToRad, params_.max_roll_pitch_rate_degps * kDegToRad,
+                      params_.max_yaw_rate_degps * kDegToRad),
+      gyro_filter_(params_.filter_cutoff_hz),
+      actuator_filter_(params_.filter_cutoff_hz) {
+  g1_ << params_.g1_roll.transpose(), params_.g1_pitch.transpose(), params_.g1_yaw.transpose();
+  g2_yaw_ = params_.g2_yaw;
   reset();
 }
 

@@ -52,8 +52,9 @@ class IndiController {
   static constexpr double kDtMin_s = 2.5e-4;
   static constexpr double kDtMax_s = 0.02;
 
-  /// params must pass swiftlet::params::check (the node validates at start-up).
-  explicit IndiController(const IndiParams& params);
+  /// INDI for vehicle v (IndiParams::with_vehicle). params must pass swiftlet::params::check and
+  /// v must be valid (the node validates both at start-up).
+  IndiController(const IndiParams& params, const vehicle::VehicleParams& v);
 
   /// Forgets all history; the actuator estimate starts at rotor_speed_radps (clamped to the
   /// limits), e.g. the idle speed on the ground or the hover speed for a start in the air.

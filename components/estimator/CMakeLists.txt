@@ -5,6 +5,6 @@ add_library(swiftlet_estimator STATIC
   mocap_gate.cpp
   outage_monitor.cpp
   state_estimator.cpp)
-target_link_libraries(swiftlet_estimator PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_estimator PUBLIC swiftlet_vehicle Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-swiftlet_component(estimator TARGET swiftlet_estimator_node SOURCES estimator_node.cpp LIBS swiftlet_estimator swiftlet_sim)
+swiftlet_component(estimator TARGET swiftlet_estimator_node SOURCES estimator_node.cpp LIBS swiftlet_estimator swiftlet_vehicle)

@@ -9,7 +9,7 @@
 #include "common/time.hpp"
 #include "components/estimator/estimator_node_params.hpp"
 #include "components/estimator/state_estimator.hpp"
-#include "sim/vehicle_params.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <spdlog/fmt/fmt.h>
 
@@ -18,16 +18,14 @@
 namespace swiftlet::estimator {
 namespace {
 
-VehicleModel load_model(const std::string& file) {
-  sim::VehicleParams v;
-  params::load_file(v, resolve_deploy_path(file));
-  return VehicleModel{v.mass_kg, v.drag_coefficient_kgps, v.gravity_mps2};
+VehicleModel load_model(const EstimatorNodeParams& p) {
+  return VehicleModel::of(vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file)), p.model);
 }
 
 class EstimatorNode {
  public:
   EstimatorNode(ComponentContext& ctx, const EstimatorNodeParams& p)
-      : ctx_(ctx), p_(p), model_(load_model(p.vehicle_file)), est_(p.estimator, model_) {
+      : ctx_(ctx), p_(p), model_(load_model(p)), est_(p.estimator, model_) {
     imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor", 64);
     mocap_sub_ = ctx.node.subscriber<msg::MocapPose>(topics::kMocapPose, "sensor", 64);
     state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "estimate", p.ownership_strength);
@@ -44,6 +42,9 @@ class EstimatorNode {
     } else {
       ctx.executor.add_periodic("estimator", p.loop_rate_hz, [this](std::int64_t t) { tick(t); });
     }
+    ctx.log->info("{}; path model mass_scale {}, drag_scale {}",
+                  vehicle::summary(p.vehicle_file, vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file))),
+                  p.model.mass_scale, p.model.drag_scale);
     ctx.log->info("{} estimator, model m {} kg, Cd {} kg/s; alpha p {} v {} heading {}; gate {} m + {} m/s; outage {} s",
                   est_.filter().name(), model_.mass_kg, model_.drag_coefficient_kgps,
                   p.estimator.complementary.alpha_position, p.estimator.complementary.alpha_velocity,

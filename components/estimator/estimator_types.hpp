@@ -5,6 +5,9 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <limits>
+
+#include "vehicle/vehicle.hpp"
 
 namespace swiftlet::estimator {
 
@@ -24,11 +27,17 @@ struct MocapInput {
   bool tracked = true;                                       // false: the mocap system lost the body
 };
 
-/// The vehicle constants of the path model (seed eq. 1 and 4a).
+/// The vehicle constants of the path model (seed eq. 1 and 4a). No defaults: build it from the
+/// vehicle description with of().
 struct VehicleModel {
-  double mass_kg = 0.452;               // kg
-  double drag_coefficient_kgps = 0.57;  // kg/s, F = -Cd v
-  double gravity_mps2 = 9.81;           // m/s^2
+  double mass_kg = std::numeric_limits<double>::quiet_NaN();                // kg
+  double drag_coefficient_kgps = std::numeric_limits<double>::quiet_NaN();  // kg/s, F = -Cd v
+  double gravity_mps2 = std::numeric_limits<double>::quiet_NaN();           // m/s^2
+
+  /// The model of vehicle v, with mass and drag scaled by `scale` (a deliberate model error).
+  static VehicleModel of(const vehicle::VehicleParams& v, const vehicle::ModelScale& scale = {}) {
+    return VehicleModel{v.mass_kg * scale.mass_scale, v.drag_coefficient_kgps * scale.drag_scale, v.gravity_mps2};
+  }
 };
 
 /// What a filter holds, at the stamp of the newest IMU sample it has seen.

@@ -8,7 +8,7 @@ add_library(swiftlet_guidance STATIC
   switching.cpp
   types.cpp
 )
-target_link_libraries(swiftlet_guidance PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_guidance PUBLIC swiftlet_vehicle Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
 # Waypoint sequencing and flightplan files (yaml-cpp), shared by the node and the launcher.
 add_library(swiftlet_mission STATIC mission.cpp flightplan_file.cpp)

@@ -11,8 +11,10 @@
 #include "components/guidance/flightplan_file.hpp"
 #include "components/guidance/guidance_node_params.hpp"
 #include "components/guidance/mission.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -49,12 +51,47 @@ msg::GuidanceMode to_msg(Mode m) {
   return msg::GUIDANCE_HOLD;
 }
 
+// The parameters with the guidance model built from the vehicle file (and the deliberate model
+// error of guidance.model), and bangbang-comp's transition fit: explicit guidance.compensation
+// keys, else the fit of that vehicle. Without either, bangbang-comp is refused.
+GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
+  const std::string vehicle_path = resolve_deploy_path(p.vehicle_file);
+  const vehicle::VehicleParams v = vehicle::load_vehicle_file(vehicle_path);
+  if (const std::string err = p.guidance.vehicle.set_vehicle(v, p.guidance.model); !err.empty()) {
+    throw params::ParamError("in group 'guidance': " + err);
+  }
+  ctx.log->info("{}; guidance model mass {} kg (mass_scale {}), drag {} kg/s (drag_scale {}), max tilt {} deg",
+                vehicle::summary(p.vehicle_file, v), p.guidance.vehicle.mass_kg, p.guidance.model.mass_scale,
+                p.guidance.vehicle.drag_coefficient_kgps, p.guidance.model.drag_scale, p.guidance.vehicle.max_tilt_deg);
+
+  YAML::Emitter given, none;
+  given << params::dump(p.guidance.compensation);
+  none << params::dump(TransitionCompensationParams{});
+  const bool explicit_fit = std::string(given.c_str()) != none.c_str();
+  const std::string fit = p.transition_file.empty() ? vehicle::transition_fit_path(vehicle_path)
+                                                    : resolve_deploy_path(p.transition_file);
+  if (explicit_fit) {
+    ctx.log->info("bangbang-comp: transition models from guidance.compensation keys");
+  } else if (std::ifstream(fit).good()) {
+    params::load_file(p.guidance.compensation, fit);
+    ctx.log->info("bangbang-comp: transition models of this vehicle from {}", fit);
+  } else if (p.guidance.controller == "bangbang-comp") {
+    throw params::ParamError(vehicle_path + ": bangbang-comp needs this vehicle's transition fit, and " + fit +
+                             " does not exist; make it with: swiftlet fit-transition --generate runs/transition --count 300 "
+                             "--vehicle " + p.vehicle_file + " --store" +
+                             " (or fly bangbang or pid, or name a fit with guidance transition_file=FILE)");
+  } else {
+    ctx.log->info("no transition fit for this vehicle ({}): bangbang-comp is unavailable", fit);
+  }
+  return p;
+}
+
 class GuidanceNode {
  public:
   GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p)
-      : ctx_(ctx), p_(p), state_arbiter_(s_to_ns(p.ownership_lease_s)) {
+      : ctx_(ctx), p_(with_vehicle(p, ctx)), state_arbiter_(s_to_ns(p.ownership_lease_s)) {
     for (const char* variant : {"bangbang", "bangbang-comp", "pid"}) {
-      GuidanceParams gp = p.guidance;
+      GuidanceParams gp = p_.guidance;
       gp.controller = variant;
       controllers_[variant] = make_controller(gp);
     }

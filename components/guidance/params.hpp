@@ -1,9 +1,14 @@
 #pragma once
-// Parameters of the guidance component. Defaults are the seed's Table I vehicle and the
-// original onboard settings (0.5 m PID handover radius, 10 m/s PID speed limit). Every struct
+// Parameters of the guidance component. The vehicle comes from the vehicle description
+// (vehicle/vehicle.hpp); the defaults here are the original onboard settings (0.5 m PID handover radius, 10 m/s PID speed limit). Every struct
 // declares its keys once in visit(); common/params.hpp loads and validates them from YAML.
 
+#include "vehicle/vehicle.hpp"
+
+#include <limits>
 #include <numbers>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace swiftlet::guidance {
@@ -11,25 +16,53 @@ namespace swiftlet::guidance {
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// The path prediction model: linear drag, perfect altitude hold (seed Part I section III-A).
+/// Only max_tilt_deg is a key (an operating limit); the vehicle's facts come from the vehicle
+/// description through set_vehicle() and are NaN until then, so no airframe hides in a default.
 struct VehicleParams {
-  double mass_kg = 0.452;                // kg
-  double drag_coefficient_kgps = 0.57;   // kg/s, F_drag = -Cd v
-  double gravity_mps2 = 9.81;            // m/s^2
-  double max_thrust_to_weight = 3.0;     // -, collective thrust limit over weight
-  double max_tilt_deg = 70.0;            // deg, limit of |roll| and of |pitch|
+  double mass_kg = kUnset;                // kg, as modelled (vehicle mass * model.mass_scale)
+  double drag_coefficient_kgps = kUnset;  // kg/s, F_drag = -Cd v, as modelled (* model.drag_scale)
+  double gravity_mps2 = kUnset;           // m/s^2
+  double max_thrust_to_weight = kUnset;   // -, collective thrust limit over the modelled weight
+  double max_tilt_deg = 0.0;              // deg, limit of |roll| and of |pitch|; 0: the vehicle's max_tilt_deg
 
   double weight_n() const { return mass_kg * gravity_mps2; }
   double decay_rate_per_s() const { return drag_coefficient_kgps / mass_kg; }
   double max_tilt_rad() const { return max_tilt_deg * kDegToRad; }
 
+  /// Takes mass, drag, gravity and thrust limit from vehicle v as `scale` says guidance believes
+  /// them, and the tilt limit: max_tilt_deg if set (it must not exceed the vehicle's), else the
+  /// vehicle's. Returns "" or what is wrong, naming the key.
+  std::string set_vehicle(const vehicle::VehicleParams& v, const vehicle::ModelScale& scale) {
+    if (max_tilt_deg > v.max_tilt_deg) {
+      std::ostringstream s;
+      s << "key 'vehicle.max_tilt_deg': " << max_tilt_deg << " deg exceeds the vehicle's max_tilt_deg (" << v.max_tilt_deg
+        << " deg); allowed: 0 (the vehicle's) or up to it";
+      return s.str();
+    }
+    mass_kg = v.mass_kg * scale.mass_scale;
+    drag_coefficient_kgps = v.drag_coefficient_kgps * scale.drag_scale;
+    gravity_mps2 = v.gravity_mps2;
+    max_thrust_to_weight = v.max_collective_thrust_N() / weight_n();
+    if (max_tilt_deg == 0.0) max_tilt_deg = v.max_tilt_deg;
+    return {};
+  }
+
+  /// The model of vehicle v as it is (no model error), at the vehicle's tilt limit unless tilt_deg > 0.
+  static VehicleParams of(const vehicle::VehicleParams& v, double tilt_deg = 0.0) {
+    VehicleParams m;
+    m.max_tilt_deg = tilt_deg;
+    const std::string err = m.set_vehicle(v, {});
+    if (!err.empty()) throw std::invalid_argument(err);
+    return m;
+  }
+
   template <class V>
   void visit(V& v) {
-    v.number("mass_kg", mass_kg, 0.01, 50.0, "kg, total mass");
-    v.number("drag_coefficient_kgps", drag_coefficient_kgps, 1e-3, 100.0, "kg/s, linear drag F = -Cd v");
-    v.number("gravity_mps2", gravity_mps2, 1.0, 20.0, "m/s^2, gravitational acceleration");
-    v.number("max_thrust_to_weight", max_thrust_to_weight, 1.05, 10.0, "-, collective thrust limit over weight");
-    v.number("max_tilt_deg", max_tilt_deg, 1.0, 85.0, "deg, limit of |roll| and of |pitch| commands");
+    v.number("max_tilt_deg", max_tilt_deg, 0.0, 89.0,
+             "deg, limit of |roll| and of |pitch| commands; 0: the vehicle file's max_tilt_deg");
   }
+
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One linear transition-loss estimator: value = intercept + per_speed * v_switch + per_angle * rotation.
@@ -67,21 +100,15 @@ struct TransitionModelParams {
 };
 
 /// Used by the bangbang-comp controller variant only. The seed fits its models to flight data
-/// and does not publish the coefficients. These defaults are deploy/params/bebop_transition.yaml,
-/// fitted by `swiftlet fit-transition --generate` (the command is in that file's header) to
-/// in-process flights of deploy/vehicles/bebop.yaml with 20-40 deg max tilt; regenerate both
-/// together, and refit to recordings of your vehicle. Each model is
-/// {dt_s, dp_m, dv_mps}, each {intercept, per_speed, per_angle}.
+/// and does not publish the coefficients. They belong to a vehicle: the guidance node loads the
+/// fit of the vehicle it flies (deploy/vehicles/<name>.transition.yaml, made by `swiftlet
+/// fit-transition --generate ... --vehicle FILE`) and refuses bangbang-comp without one, so the
+/// in-code defaults predict no loss. Each model is {dt_s, dp_m, dv_mps}, each {intercept,
+/// per_speed, per_angle}.
 struct TransitionCompensationParams {
-  TransitionModelParams pitch_forward{.dt_s = {0.0563518, -0.000785929, 0.132632},
-                                      .dp_m = {-0.47221, 0.189688, 0.441716},
-                                      .dv_mps = {0.536865, -0.19501, -0.43303}};
-  TransitionModelParams pitch_backward{.dt_s = {0.0571026, -0.00123605, 0.134001},
-                                       .dp_m = {-0.485874, 0.191574, 0.444015},
-                                       .dv_mps = {0.559768, -0.205974, -0.411223}};
-  TransitionModelParams roll{.dt_s = {0.0583283, -5.19895e-05, 0.128202},
-                             .dp_m = {-0.493003, 0.179305, 0.497048},
-                             .dv_mps = {0.553429, -0.195556, -0.443668}};
+  TransitionModelParams pitch_forward;
+  TransitionModelParams pitch_backward;
+  TransitionModelParams roll;
 
   template <class V>
   void visit(V& v) {
@@ -182,7 +209,8 @@ struct BangBangParams {
 struct GuidanceParams {
   std::string controller = "bangbang";   // bangbang, bangbang-comp (with compensation) or pid
   double max_dt_s = 0.05;                // s, integrator step clamp when samples are late
-  VehicleParams vehicle;
+  VehicleParams vehicle;              // the prediction model; set_vehicle() before use
+  vehicle::ModelScale model;          // what guidance believes of the vehicle (1: the truth)
   SolverParams solver;
   BangBangParams bangbang;
   TransitionCompensationParams compensation;
@@ -194,6 +222,7 @@ struct GuidanceParams {
     v.choice("controller", controller, {"bangbang", "bangbang-comp", "pid"}, "guidance law");
     v.number("max_dt_s", max_dt_s, 1e-4, 1.0, "s, integration step clamp");
     v.group("vehicle", vehicle);
+    v.group("model", model);
     v.group("solver", solver);
     v.group("bangbang", bangbang);
     v.group("compensation", compensation);

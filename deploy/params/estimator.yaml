@@ -3,7 +3,11 @@
 # with its default. Tuning: tests/estimator/test_flight.cpp (prints the RMS figures).
 
 loop_rate_hz: 1024                    # Hz, polling loop; predicts with every new IMU sample, publishes one estimate per tick with new IMU data
-vehicle_file: vehicles/bebop.yaml     # mass_kg, drag_coefficient_kgps, gravity_mps2 of the eq. 4a model
+# vehicle_file is the run's vehicle: the launcher sets it from the scenario's `vehicle:` or --vehicle
+# (by hand: --set vehicle_file=vehicles/bebop.yaml). A different one here would be refused.
+model:                                # deliberate error of the eq. 4a model, a factor on the vehicle file
+  mass_scale: 1.0                     # -, modelled mass / true mass
+  drag_scale: 1.0                     # -, modelled drag coefficient / true drag coefficient
 
 estimator:
   type: complementary                 # estimator implementation (one so far)

@@ -28,13 +28,10 @@ inline Eigen::Vector3d euler_rpy(const Eigen::Quaterniond& q) {
   return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
 }
 
-/// Gains and effectiveness of the default IndiParams, with G1 and G2 scaled by `effectiveness_scale`.
+/// Gains of the default IndiParams, with G1 and G2 scaled by `effectiveness_scale`.
 inline IndiParams scaled_params(double effectiveness_scale) {
   IndiParams p;
-  p.g1_roll *= effectiveness_scale;
-  p.g1_pitch *= effectiveness_scale;
-  p.g1_yaw *= effectiveness_scale;
-  p.g2_yaw *= effectiveness_scale;
+  p.effectiveness_scale = effectiveness_scale;
   return p;
 }
 
@@ -49,7 +46,7 @@ class ClosedLoop {
  public:
   explicit ClosedLoop(const IndiParams& ip = IndiParams{}, const sim::VehicleParams& vp = sim::VehicleParams{},
                       std::uint64_t imu_seed = 42)
-      : vp_(vp), plant_(vp), imu_(imu_params(imu_seed)), ctrl_(ip) {
+      : vp_(vp), plant_(vp), imu_(imu_params(imu_seed)), ctrl_(ip, vp) {
     sim::PlantState s;
     s.p_WB = Eigen::Vector3d(0.0, 0.0, -20.0);
     s.rotor_speed_radps.setConstant(vp.hover_rotor_speed_radps());

@@ -20,8 +20,8 @@ AttitudeSetpoint setpoint(double roll_rad, double thrust_N) {
 
 // Both controllers through the same seeded history of gyro samples and setpoints.
 struct Pair {
-  IndiController a{IndiParams{}};
-  IndiController b{IndiParams{}};
+  IndiController a{IndiParams{}, sim::VehicleParams{}};
+  IndiController b{IndiParams{}, sim::VehicleParams{}};
   std::mt19937 rng{7};
   const double hover_N = sim::VehicleParams{}.weight_N();
 
@@ -72,7 +72,7 @@ TEST(IndiResolve, SameInputGivesTheSameCommand) {
 }
 
 TEST(IndiResolve, NeedsAnUpdateFirstAndRejectsBadInput) {
-  IndiController c{IndiParams{}};
+  IndiController c{IndiParams{}, sim::VehicleParams{}};
   const double hover_N = sim::VehicleParams{}.weight_N();
   EXPECT_EQ(c.resolve(setpoint(0.0, hover_N), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()).status,
             IndiStatus::InputRejected);

@@ -104,10 +104,10 @@ inline FlightResult fly(const FlightConfig& cfg) {
   s0.rotor_speed_radps.setConstant(vp.hover_rotor_speed_radps());
   plant.reset(s0);
   sim::Imu imu(cfg.imu);
-  attitude::IndiController indi{attitude::IndiParams{}};
+  attitude::IndiController indi{attitude::IndiParams{}, vp};
   indi.reset(s0.rotor_speed_radps);
   mocap::MocapSource mocap(cfg.mocap);
-  StateEstimator est(cfg.estimator, VehicleModel{vp.mass_kg, vp.drag_coefficient_kgps, vp.gravity_mps2});
+  StateEstimator est(cfg.estimator, VehicleModel::of(vp));
 
   const double kp = 6.0, kd = 4.0;  // 1/s^2, 1/s: position PD on truth
   FlightResult r;

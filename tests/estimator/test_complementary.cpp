@@ -13,7 +13,7 @@ namespace {
 constexpr std::int64_t kMs = 1'000'000;
 
 TEST(ComplementaryModel, LevelHoverHasNoAccelerationAndPitchGivesGTanTheta) {
-  ComplementaryFilter f(ComplementaryParams{}, VehicleModel{});
+  ComplementaryFilter f(ComplementaryParams{}, VehicleModel::of(vehicle::VehicleParams{}));
   EXPECT_LT(f.model_acceleration(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero()).norm(), 1e-12);
   const double theta = -0.3;  // nose down: accelerates north
   const Eigen::Vector3d a =
@@ -30,7 +30,7 @@ TEST(ComplementaryLatency, LateSampleIsAppliedAtItsStamp) {
   // Two filters see the same samples; one gets them at once, one 30 ms late. Their estimates
   // must agree after the late one has caught up (the correction is carried forward exactly).
   ComplementaryParams p;
-  ComplementaryFilter prompt(p, VehicleModel{}), late(p, VehicleModel{});
+  ComplementaryFilter prompt(p, VehicleModel::of(vehicle::VehicleParams{})), late(p, VehicleModel::of(vehicle::VehicleParams{}));
   const Eigen::Vector3d f(0.0, 0.0, -9.81);
   const Eigen::Quaterniond pitched(Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()));
   std::uint64_t seq = 0;

@@ -48,7 +48,7 @@ TEST(OutageMonitor, GapSeenOnlyByTheNextSampleStillCounts) {
 
 TEST(StateEstimatorOutage, FlagFollowsMocapAgeAndPositionResetsAfterIt) {
   EstimatorParams p;
-  StateEstimator est(p, VehicleModel{});
+  StateEstimator est(p, VehicleModel::of(vehicle::VehicleParams{}));
   const Eigen::Vector3d f(0.0, 0.0, -9.81);
   std::uint64_t seq = 0;
   std::int64_t t = 0;

@@ -16,7 +16,7 @@ const Eigen::Vector3d kHover_f_B(0.0, 0.0, -9.81);
 
 // An estimator that has seen 0.1 s of level IMU and one mocap sample at the origin.
 struct Rig {
-  StateEstimator est{EstimatorParams{}, VehicleModel{}};
+  StateEstimator est{EstimatorParams{}, VehicleModel::of(vehicle::VehicleParams{})};
   std::int64_t imu_ns = 0;
   std::uint64_t seq = 0;
 
@@ -94,7 +94,7 @@ TEST(MocapRejection, TooLateForTheHistory) {
 }
 
 TEST(MocapRejection, NoImuYet) {
-  StateEstimator est{EstimatorParams{}, VehicleModel{}};
+  StateEstimator est{EstimatorParams{}, VehicleModel::of(vehicle::VehicleParams{})};
   EXPECT_EQ(est.add_mocap(MocapInput{1, 0, Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), true}),
             MocapResult::NoImu);
   EXPECT_FALSE(est.initialized());
@@ -108,7 +108,7 @@ TEST(MocapRejection, ReasonsHaveDistinctNames) {
 }
 
 TEST(ImuRejection, NanAndStaleAndClamped) {
-  StateEstimator est{EstimatorParams{}, VehicleModel{}};
+  StateEstimator est{EstimatorParams{}, VehicleModel::of(vehicle::VehicleParams{})};
   EXPECT_EQ(est.add_imu(ImuInput{0, Eigen::Vector3d::Zero(), kHover_f_B}), ImuResult::First);
   EXPECT_EQ(est.add_imu(ImuInput{kImuNs, Eigen::Vector3d(std::nan(""), 0, 0), kHover_f_B}), ImuResult::Nan);
   EXPECT_EQ(est.add_imu(ImuInput{0, Eigen::Vector3d::Zero(), kHover_f_B}), ImuResult::Stale);
@@ -130,9 +130,9 @@ TEST(EstimatorParamsCheck, HistoryMustCoverTheGateDelay) {
 TEST(EstimatorFactory, UnknownTypeThrows) {
   EstimatorParams p;
   p.type = "kalman";
-  EXPECT_THROW(make_estimator(p, VehicleModel{}), std::invalid_argument);
+  EXPECT_THROW(make_estimator(p, VehicleModel::of(vehicle::VehicleParams{})), std::invalid_argument);
   p.type = "complementary";
-  EXPECT_STREQ(make_estimator(p, VehicleModel{})->name(), "complementary");
+  EXPECT_STREQ(make_estimator(p, VehicleModel::of(vehicle::VehicleParams{}))->name(), "complementary");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 swiftlet_gtest(test_guidance
   SOURCES test_prediction.cpp test_switching.cpp test_lateral.cpp test_controller.cpp
-  LIBS swiftlet_guidance)
+  LIBS swiftlet_guidance swiftlet_params)
+target_compile_definitions(test_guidance PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_DEPLOY_DIR}")
 
 # Closed loop on the real plant, IMU and INDI (tools/sim_flight.hpp) and the transition-loss fit.
 swiftlet_gtest(test_guidance_closed_loop

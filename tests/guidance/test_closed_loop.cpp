@@ -1,5 +1,7 @@
 // The guidance controllers in closed loop with the real plant, IMU and INDI libraries (no DDS,
 // guidance on the true state; tools/sim_flight.hpp): the seed's Table III in kind.
+#include "vehicle/vehicle_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,11 +20,10 @@ const std::string kDeploy = SWIFTLET_DEPLOY_DIR;
 constexpr double kMaxTiltDeg = 30.0;
 
 SimFlightConfig config(const char* controller) {
-  sim::VehicleParams vehicle;
-  params::load_file(vehicle, kDeploy + "/vehicles/bebop.yaml");
+  const sim::VehicleParams vehicle = vehicle::load_vehicle_file(kDeploy + "/vehicles/bebop.yaml");
   SimFlightConfig c = make_sim_flight_config(vehicle, kMaxTiltDeg, controller);
-  // The shipped compensation (equal to the defaults; test_transition_fit.cpp checks that).
-  params::load_file(c.guidance.compensation, kDeploy + "/params/bebop_transition.yaml");
+  // The Bebop's shipped transition fit.
+  params::load_file(c.guidance.compensation, kDeploy + "/vehicles/bebop.transition.yaml");
   return c;
 }
 

@@ -1,3 +1,5 @@
+#include "common/params.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -28,14 +30,20 @@ Target rest_target(double x, double y, double heading = 0.0) {
   return t;
 }
 
+VehicleParams bebop() { return VehicleParams::of(vehicle::VehicleParams{}); }
+
 bool finite(const GuidanceOutput& o) {
   return std::isfinite(o.roll_rad) && std::isfinite(o.pitch_rad) && std::isfinite(o.yaw_rad) &&
          std::isfinite(o.thrust_n) && o.thrust_n >= 0.0;
 }
 
+// The Bebop of the thesis (the vehicle description's reference values) at its 70 deg limit, with
+// its transition fit for bangbang-comp.
 GuidanceParams params(const char* variant = "bangbang") {
   GuidanceParams p;
   p.controller = variant;
+  p.vehicle = bebop();
+  params::load_file(p.compensation, std::string(SWIFTLET_DEPLOY_DIR) + "/vehicles/bebop.transition.yaml");
   return p;
 }
 
@@ -230,24 +238,24 @@ TEST(BangBang, CompensatedSwitchPausesThePredictionForTheModelledTransition) {
 }
 
 TEST(Pid, PositionVelocityAttitudeCascade) {
-  PidController c(PidParams{}, AltitudeParams{}, VehicleParams{});
+  PidController c(PidParams{}, AltitudeParams{}, bebop());
   // Far ahead at rest: saturated forward pitch within the shared envelope.
   GuidanceOutput o = c.update(at(0, 0), rest_target(50.0, 0.0), 0.0);
-  EXPECT_NEAR(o.pitch_rad, -tilt_limit_rad(VehicleParams{}, 0.0), 1e-12);
+  EXPECT_NEAR(o.pitch_rad, -tilt_limit_rad(bebop(), 0.0), 1e-12);
   EXPECT_EQ(o.status.mode, Mode::Pid);
   // Far ahead at the 10 m/s limit: no more acceleration than drag needs (none in this law).
-  PidController c2(PidParams{}, AltitudeParams{}, VehicleParams{});
+  PidController c2(PidParams{}, AltitudeParams{}, bebop());
   o = c2.update(at(0, 0, 10.0), rest_target(50.0, 0.0), 0.0);
   EXPECT_NEAR(o.pitch_rad, 0.0, 1e-9);
   // Target to the right: positive roll.
-  PidController c3(PidParams{}, AltitudeParams{}, VehicleParams{});
+  PidController c3(PidParams{}, AltitudeParams{}, bebop());
   o = c3.update(at(0, 0), rest_target(0.0, 1.0), 0.0);
   EXPECT_GT(o.roll_rad, 0.0);
   EXPECT_NEAR(o.pitch_rad, 0.0, 1e-12);
 }
 
 TEST(Altitude, FeedforwardCompensatesTilt) {
-  AltitudeController a(AltitudeParams{}, VehicleParams{});
+  AltitudeController a(AltitudeParams{}, bebop());
   const double w = 0.452 * 9.81;
   EXPECT_NEAR(a.update(-1.0, -1.0, 0.0, 0.0, 0.0, 0.01), w, 1e-12);
   EXPECT_NEAR(a.update(-1.0, -1.0, 0.0, 0.0, 60.0 * kDegToRad, 0.0), 2.0 * w, 1e-9);

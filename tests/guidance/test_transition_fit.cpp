@@ -1,5 +1,7 @@
 // fit-transition's pieces (tools/transition_fit.hpp, tools/transition_samples.hpp): the least
 // squares, the CSV reader's error reports, the YAML it writes, and the shipped fit.
+#include "vehicle/vehicle_file.hpp"
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -202,17 +204,21 @@ TEST(TransitionFit, WrittenYamlLoadsThroughParamsIntoTransitionCompensationParam
   expect_models(gp.compensation, truth, 1e-5);
 }
 
-TEST(TransitionFit, ShippedBebopFileLoadsAndIsTheDefault) {
-  guidance::TransitionCompensationParams shipped;
-  shipped.pitch_forward = shipped.pitch_backward = shipped.roll = {};
-  params::load_file(shipped, kDeploy + "/params/bebop_transition.yaml");
-  // params.hpp's defaults are this file, digit for digit.
-  expect_models(shipped, guidance::TransitionCompensationParams{}, 0.0);
+TEST(TransitionFit, EveryShippedVehicleHasAFitBesideIt) {
+  for (const char* name : {"bebop"}) {
+    const std::string fit = vehicle::transition_fit_path(kDeploy + "/vehicles/" + name + ".yaml");
+    EXPECT_EQ(fit, kDeploy + "/vehicles/" + name + ".transition.yaml");
+    guidance::TransitionCompensationParams shipped;
+    params::load_file(shipped, fit);
+    // A fit, not the no-loss defaults: every transition takes time.
+    for (const auto* m : {&shipped.pitch_forward, &shipped.pitch_backward, &shipped.roll}) {
+      EXPECT_GT(m->dt_s.at(1.0, 1.0), 0.0) << name;
+    }
+  }
 }
 
 TEST(TransitionSamples, GeneratedFlightsAreSeededAndRoundTripThroughTheCsv) {
-  sim::VehicleParams vehicle;
-  params::load_file(vehicle, kDeploy + "/vehicles/bebop.yaml");
+  const sim::VehicleParams vehicle = vehicle::load_vehicle_file(kDeploy + "/vehicles/bebop.yaml");
   TransitionFlightPlan plan;
   plan.count = 6;
   plan.seed = 5;
@@ -246,8 +252,7 @@ TEST(TransitionSamples, GeneratedFlightsAreSeededAndRoundTripThroughTheCsv) {
 
 TEST(TransitionSamples, ShippedModelPredictsAFreshFlightsLosses) {
   // A leg outside the generated set (seed 99): the defaults predict its losses within a few RMSE.
-  sim::VehicleParams vehicle;
-  params::load_file(vehicle, kDeploy + "/vehicles/bebop.yaml");
+  const sim::VehicleParams vehicle = vehicle::load_vehicle_file(kDeploy + "/vehicles/bebop.yaml");
   SimFlightConfig c = make_sim_flight_config(vehicle, 30.0, "bangbang");
   c.guidance.bangbang.pid_handover_radius_m = 0.0;
   c.imu.seed = 99;

@@ -91,7 +91,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadParam{"GuidanceTriggerNotAllowed", "swiftlet_guidance", "trigger=fast", {"key 'trigger'", "'fast'", "allowed: periodic, event"}},
         BadParam{"EstimatorTriggerNotAllowed", "swiftlet_estimator", "trigger=1", {"key 'trigger'", "'1'", "allowed: periodic, event"}},
         BadParam{"AttitudeFilterCutoffZero", "swiftlet_attitude", "indi.filter_cutoff_hz=0", {"key 'indi.filter_cutoff_hz'", "value 0", "[1, 200]"}},
-        BadParam{"AttitudeVectorWrongLength", "swiftlet_attitude", "indi.g1_roll=[1, 2]", {"key 'indi.g1_roll'", "not a list of 4 numbers"}}),
+        BadParam{"PlantVectorWrongLength", "swiftlet_plant", "p_WB_initial=[1, 2]", {"key 'p_WB_initial'", "not a list of 3 numbers"}},
+        BadParam{"AttitudeEffectivenessIsTheVehicles", "swiftlet_attitude", "indi.g1_roll=[1, 2, 3, 4]", {"unknown key 'indi.g1_roll'"}}),
     [](const ::testing::TestParamInfo<BadParam>& param_info) { return std::string(param_info.param.name); });
 
 TEST(Processes, BadParameterFileNamesTheFile) {
