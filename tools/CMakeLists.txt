@@ -23,7 +23,7 @@ add_library(swiftlet_launch STATIC
   launch/launch_command.cpp)
 target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
-  swiftlet_recorder_entry PRIVATE swiftlet_warnings)
+  swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
 # In-process closed loop (plant + INDI + guidance, no DDS) and the transition-loss fit.
 add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp)

@@ -63,6 +63,7 @@ int run_rectangle_demo(const DemoOptions& o) {
     lo.controller = controller;
     lo.out_dir = out + "/" + controller;
     lo.domain = o.domain;
+    lo.vehicle = o.vehicle;
     std::cout << "demo: flying " << o.scenario << " in real time with " << controller << "\n";
     const int r = launch::run_launch(lo);
     if (r == params::kParamErrorExitCode) return r;

@@ -31,6 +31,7 @@ struct SweepOptions {
   std::string out;
   bool realtime = false;
   bool compose = false;
+  std::string vehicle;                   // empty: the scenario's
   int domain = -1;
 };
 
@@ -132,6 +133,7 @@ int run_sweep(const SweepOptions& o) {
         lo.quiet = true;
         lo.domain = o.domain;
         lo.compose = o.compose;
+        lo.vehicle = o.vehicle;
         lo.out_dir = out + "/run-" + std::to_string(run_index++);
         for (std::size_t k = 0; k < axes.size(); ++k) lo.set.push_back(axes[k].key + "=" + row.values[k]);
         std::cerr << "sweep: " << lo.out_dir << ":";
@@ -242,6 +244,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--metric", o->metrics,
                   "metrics.json paths to tabulate (default: legs[-1].time_of_arrival_s, legs[-1].overshoot_m, "
                   "mean_lap_time_s)");
+  cmd->add_option("--vehicle", o->vehicle, "vehicle file every run flies; overrides the scenario's vehicle:");
   cmd->add_option("--repeat", o->repeat, "runs per combination, seeds 1..N")->check(CLI::Range(1, 100));
   cmd->add_option("--out", o->out, "sweep directory (default: runs/sweep-<scenario>-<time>)");
   cmd->add_flag("--realtime", o->realtime, "run in real time instead of lockstep");

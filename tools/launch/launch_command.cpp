@@ -17,6 +17,9 @@ void add_launch_command(CLI::App& app) {
   cmd->add_option("--out", o->out_dir, "run directory (default: runs/<scenario>-<controller>-<time>)");
   cmd->add_option("--controller", o->controller, "guidance controller")
       ->check(CLI::IsMember({"bangbang", "bangbang-comp", "pid"}));
+  cmd->add_option("--vehicle", o->vehicle,
+                  "vehicle file (deploy/vehicles/NAME.yaml or any path) every component models; overrides the "
+                  "scenario's vehicle:");
   cmd->add_option_function<std::uint64_t>("--seed", [o](std::uint64_t s) { o->seed = s; }, "random seed");
   cmd->add_option("--set", o->set, "component.key=value parameter override (repeatable)");
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232));

@@ -16,6 +16,7 @@
 #include "components/recorder/recording.hpp"
 #include "tools/report/report.hpp"
 #include "tools/self_path.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -41,6 +42,39 @@ namespace fs = std::filesystem;
 // under SCHED_FIFO, a stage that preempts the one upstream of it takes a sample through the
 // chain without waiting behind older work (bench/README.md has the measurements).
 constexpr int kLastStage = 3;
+// The components that model the vehicle: each is given the run's vehicle file.
+bool models_vehicle(const std::string& executable) {
+  return executable == "plant" || executable == "estimator" || executable == "guidance" || executable == "attitude";
+}
+
+std::string same_file_key(const std::string& path) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(fs::absolute(resolve_deploy_path(path)), ec);
+  return ec ? path : c.string();
+}
+
+// The value of `key=` in a list of key=value overrides (the last one wins), or "".
+std::string assigned(const std::vector<std::string>& sets, const std::string& key) {
+  std::string v;
+  for (const auto& kv : sets) {
+    if (kv.rfind(key + "=", 0) == 0) v = kv.substr(key.size() + 1);
+  }
+  return v;
+}
+
+// The scalar at a dotted key of a YAML parameter file, or "".
+std::string file_value(const std::string& params_file, const std::string& key) {
+  if (params_file.empty()) return {};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(resolve_deploy_path(params_file));
+  } catch (const YAML::Exception&) {
+    return {};  // the component reports its own unreadable file
+  }
+  const YAML::Node n = params::detail::find(root, key);
+  return n.IsDefined() && n.IsScalar() ? n.Scalar() : std::string();
+}
+
 int pipeline_stage(const std::string& executable) {
   if (executable == "estimator") return 1;
   if (executable == "guidance") return 2;
@@ -98,6 +132,12 @@ class Launcher {
   int run();
 
  private:
+  // Every component that models the vehicle flies the run's: a vehicle_file given to one of them
+  // (its parameter file, the scenario's set: or --set) must be that file. Throws ParamError.
+  void check_one_vehicle() const;
+  // model.yaml in the run directory: the vehicle, and what each component was told to believe
+  // of it (the model-error keys, 1 when not given).
+  void write_model_record(const vehicle::VehicleParams& v) const;
   std::vector<std::string> argv_for(const ComponentSpec& c) const;
   void start(const ComponentSpec& c);
   void event(const std::string& kind, const std::string& detail);
@@ -169,8 +209,8 @@ std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
   };
   for (const auto& kv : c.set) set(kv);
   const std::string seed = std::to_string(s_.seed);
+  if (models_vehicle(c.executable)) set("vehicle_file=" + resolve_deploy_path(s_.vehicle));
   if (c.executable == "plant") {
-    set("vehicle_file=" + resolve_deploy_path(s_.vehicle));
     set("imu.seed=" + seed);
   } else if (c.executable == "mocap") {
     set("mocap.seed=" + seed);
@@ -207,6 +247,82 @@ std::vector<std::string> Launcher::argv_for(const ComponentSpec& c) const {
     a.insert(a.end(), {"--lockstep-timeout", std::to_string(o_.lockstep_timeout_s)});
   }
   return a;
+}
+
+void Launcher::check_one_vehicle() const {
+  const std::string run = same_file_key(s_.vehicle);
+  if (s_.controller == "bangbang-comp") {
+    // Guidance refuses it too; saying so here spares starting the run.
+    const std::string fit = vehicle::transition_fit_path(resolve_deploy_path(s_.vehicle));
+    bool named = false;
+    for (const auto& c : s_.components) {
+      if (c.executable != "guidance") continue;
+      named = named || !file_value(c.params, "transition_file").empty() || !assigned(c.set, "transition_file").empty();
+      if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
+        named = named || !assigned(it->second, "transition_file").empty();
+      }
+    }
+    if (!named && !fs::exists(fit)) {
+      throw params::ParamError(resolve_deploy_path(s_.vehicle) + ": bangbang-comp needs this vehicle's transition fit, and " +
+                               fit + " does not exist; make it with: swiftlet fit-transition --generate runs/transition "
+                               "--count 300 --vehicle " + s_.vehicle + " --store (or fly --controller bangbang or pid)");
+    }
+  }
+  for (const auto& c : s_.components) {
+    if (!models_vehicle(c.executable)) continue;
+    std::vector<std::pair<std::string, std::string>> given;  // (where, file)
+    if (const std::string f = file_value(c.params, "vehicle_file"); !f.empty()) given.emplace_back(c.params, f);
+    if (const std::string f = assigned(c.set, "vehicle_file"); !f.empty()) given.emplace_back("the scenario's set:", f);
+    if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
+      if (const std::string f = assigned(it->second, "vehicle_file"); !f.empty()) given.emplace_back("--set", f);
+    }
+    for (const auto& [where, file] : given) {
+      if (same_file_key(file) != run) {
+        throw params::ParamError(s_.path + ": component '" + c.name + "' is given vehicle_file " + file + " (in " + where +
+                                 ") but the run flies " + s_.vehicle +
+                                 " (the scenario's vehicle: or --vehicle); every component of a run models the same "
+                                 "vehicle: drop the component's vehicle_file or use --vehicle " + file);
+      }
+    }
+  }
+}
+
+void Launcher::write_model_record(const vehicle::VehicleParams& v) const {
+  struct Key {
+    const char* component;
+    const char* key;
+  };
+  static constexpr Key kKeys[] = {{"estimator", "model.mass_scale"},          {"estimator", "model.drag_scale"},
+                                  {"guidance", "guidance.model.mass_scale"},  {"guidance", "guidance.model.drag_scale"},
+                                  {"guidance", "guidance.vehicle.max_tilt_deg"}, {"attitude", "indi.effectiveness_scale"},
+                                  {"attitude", "indi.max_tilt_deg"}};
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "vehicle_file" << YAML::Value << resolve_deploy_path(s_.vehicle);
+  e << YAML::Key << "mass_kg" << YAML::Value << v.mass_kg;
+  e << YAML::Key << "drag_coefficient_kgps" << YAML::Value << v.drag_coefficient_kgps;
+  e << YAML::Key << "hover_rotor_speed_radps" << YAML::Value << v.hover_rotor_speed_radps();
+  e << YAML::Key << "max_thrust_to_weight" << YAML::Value << v.max_thrust_to_weight();
+  e << YAML::Key << "components" << YAML::Value << YAML::BeginMap;
+  for (const auto& c : s_.components) {
+    if (!models_vehicle(c.executable) || c.executable == "plant") continue;
+    e << YAML::Key << c.name << YAML::Value << YAML::BeginMap;
+    for (const Key& k : kKeys) {
+      if (c.executable != k.component) continue;
+      std::string value = file_value(c.params, k.key);
+      if (const std::string a = assigned(c.set, k.key); !a.empty()) value = a;
+      if (const auto it = cli_sets_.find(c.name); it != cli_sets_.end()) {
+        if (const std::string a = assigned(it->second, k.key); !a.empty()) value = a;
+      }
+      const bool is_tilt = std::string(k.key).find("max_tilt_deg") != std::string::npos;
+      e << YAML::Key << k.key << YAML::Value << (value.empty() ? (is_tilt ? "0" : "1") : value);
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap << YAML::EndMap;
+  std::ofstream(out_ + "/model.yaml") << "# The run's vehicle and what each component believes of it (model-error keys;\n"
+                                          "# scales are 1 and tilt limits 0 = the vehicle's unless set). docs/vehicles.md.\n"
+                                       << e.c_str() << "\n";
 }
 
 void Launcher::event(const std::string& kind, const std::string& detail) {
@@ -520,6 +636,8 @@ int Launcher::run() {
   lockstep_ = (o_.mode.empty() ? s_.mode : o_.mode) == "lockstep";
   if (!o_.controller.empty()) s_.controller = o_.controller;
   if (o_.seed) s_.seed = *o_.seed;
+  if (!o_.vehicle.empty()) s_.vehicle = o_.vehicle;
+  const vehicle::VehicleParams vehicle = vehicle::load_vehicle_file(resolve_deploy_path(s_.vehicle));
   for (const auto& kv : o_.set) {
     const auto dot = kv.find('.');
     const auto eq = kv.find('=');
@@ -530,6 +648,7 @@ int Launcher::run() {
     if (!s_.find(comp)) throw params::ParamError("--set '" + kv + "': the scenario has no component '" + comp + "'");
     cli_sets_[comp].push_back(kv.substr(dot + 1));
   }
+  check_one_vehicle();
   if (o_.rt_chain && !(o_.rt_priority >= 1 && o_.rt_priority <= 99 - kLastStage)) {
     throw params::ParamError("--rt-chain needs --rt-priority N with N in [1, " + std::to_string(99 - kLastStage) +
                              "] (attitude runs at N+" + std::to_string(kLastStage) + "); got " +
@@ -581,6 +700,8 @@ int Launcher::run() {
   fs::remove(out_ + "/recording.sqlite-wal");
   fs::remove(out_ + "/recording.sqlite-shm");
   fs::copy_file(s_.path, out_ + "/scenario.yaml", fs::copy_options::overwrite_existing);
+  fs::copy_file(resolve_deploy_path(s_.vehicle), out_ + "/vehicle.yaml", fs::copy_options::overwrite_existing);
+  write_model_record(vehicle);
   if (!o_.quiet) {
     std::cerr << "launch: " << s_.name << " (" << (lockstep_ ? "lockstep" : "real time")
               << (o_.compose ? ", composed in one process" : "") << ", " << s_.controller

@@ -12,6 +12,7 @@ struct LaunchOptions {
   std::string mode;                      // "", lockstep or realtime: overrides the scenario
   std::string out_dir;                   // empty: runs/<scenario>-<controller>-<time>
   std::string controller;                // overrides the scenario
+  std::string vehicle;                   // vehicle file; overrides the scenario's vehicle:
   std::optional<std::uint64_t> seed;     // overrides the scenario
   std::vector<std::string> set;          // component.key=value
   int domain = -1;                       // -1: SWIFTLET_DOMAIN, else one derived from the pid
