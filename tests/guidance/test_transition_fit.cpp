@@ -205,7 +205,7 @@ TEST(TransitionFit, WrittenYamlLoadsThroughParamsIntoTransitionCompensationParam
 }
 
 TEST(TransitionFit, EveryShippedVehicleHasAFitBesideIt) {
-  for (const char* name : {"bebop"}) {
+  for (const char* name : {"bebop", "crazyflie", "camera-quad"}) {
     const std::string fit = vehicle::transition_fit_path(kDeploy + "/vehicles/" + name + ".yaml");
     EXPECT_EQ(fit, kDeploy + "/vehicles/" + name + ".transition.yaml");
     guidance::TransitionCompensationParams shipped;

@@ -78,12 +78,20 @@ TEST(Vehicle, BebopDerivedQuantities) {
 }
 
 TEST(Vehicle, EveryShippedVehicleLoadsAndCanHoverAndSteer) {
-  for (const char* name : {"bebop"}) {
+  for (const char* name : {"bebop", "crazyflie", "camera-quad"}) {
     const VehicleParams v = load_vehicle_file(kDeploy + "/vehicles/" + name + ".yaml");
     EXPECT_GE(v.max_thrust_to_weight(), 1.2) << name;
     EXPECT_LE(v.max_tilt_rad(), v.max_level_tilt_rad()) << name;
     EXPECT_EQ(v.validate(), "") << name;
   }
+  // The three are different vehicles: a ~30 g one, the Bebop, a 0.9 kg one with a lower thrust margin.
+  const VehicleParams cf = load_vehicle_file(kDeploy + "/vehicles/crazyflie.yaml");
+  const VehicleParams cam = load_vehicle_file(kDeploy + "/vehicles/camera-quad.yaml");
+  EXPECT_NEAR(cf.mass_kg, 0.03, 0.005);
+  EXPECT_NEAR(cf.max_thrust_to_weight(), 2.25, 0.01);
+  EXPECT_NEAR(cam.max_thrust_to_weight(), 2.0, 0.01);
+  EXPECT_LT(cam.max_level_tilt_rad(), 70.0 * kDeg);  // the Bebop's tilt limit could not be held
+  EXPECT_LT(cam.drag_coefficient_kgps / cam.mass_kg, 0.57 / 0.452);
 }
 
 TEST(Vehicle, AFileWithEveryKeyLoads) {
