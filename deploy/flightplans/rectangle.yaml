@@ -9,3 +9,4 @@ waypoints:
   - {name: corner 2, p_W: [3, 4, -1], speed_mps: 2, acceptance_radius_m: 0.7, heading_deg: 0}
   - {name: corner 3, p_W: [0, 4, -1], speed_mps: 2, acceptance_radius_m: 0.7, heading_deg: 0}
   - {name: corner 4, p_W: [0, 0, -1], speed_mps: 2, acceptance_radius_m: 0.7, heading_deg: 0}
+# Sized for the thesis's Bebop; docs/vehicles.md says which shipped vehicles fly it as it is.

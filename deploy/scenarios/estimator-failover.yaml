@@ -26,3 +26,5 @@ expect:
   outcome: completed
   legs[1].min_distance_m: {max: 0.3}
   legs[2].min_distance_m: {max: 0.3}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).

@@ -32,3 +32,5 @@ expect:
   handovers[1].altitude_loss_m: {max: 0.1}
   legs[1].min_distance_m: {max: 0.3}
   legs[2].min_distance_m: {max: 0.3}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).

@@ -17,3 +17,5 @@ expect:
   outcome: completed
   max_touchdown_speed_mps: {max: 1.0}
   final_position_m[2]: {min: -0.1}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).

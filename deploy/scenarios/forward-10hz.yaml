@@ -14,3 +14,5 @@ components:
 expect:
   outcome: completed
   legs[1].min_distance_m: {max: 0.2}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).

@@ -15,3 +15,5 @@ components:
 expect:
   outcome: completed
   legs[1].min_distance_m: {max: 0.15}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); the Table III primitives and the
+# rectangle suit every shipped vehicle as they are (--vehicle FILE; docs/vehicles.md says why).

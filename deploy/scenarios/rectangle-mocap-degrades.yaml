@@ -20,3 +20,5 @@ faults:
 expect:
   outcome: completed
   laps.length: {min: 3}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).

@@ -15,3 +15,5 @@ components:
 expect:
   outcome: completed
   laps.length: {min: 3}
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); the Table III primitives and the
+# rectangle suit every shipped vehicle as they are (--vehicle FILE; docs/vehicles.md says why).

@@ -13,3 +13,5 @@ components:
   attitude: {}
 expect:
   outcome: completed
+# Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
+# to check before flying it with another (--vehicle FILE).
