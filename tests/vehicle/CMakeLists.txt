@@ -37,3 +37,9 @@ foreach(vehicle bebop crazyflie camera-quad)
   set_tests_properties(vehicle.${vehicle}.rectangle.ordering PROPERTIES LABELS vehicle
     FIXTURES_REQUIRED vehicle_${vehicle}_rectangle)
 endforeach()
+
+# Refusals of the launcher and a vehicle file a user writes (domain 95).
+add_test(NAME vehicle.launch_refusals_and_user_vehicle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refusals.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/vehicles/refusals 95)
+set_tests_properties(vehicle.launch_refusals_and_user_vehicle PROPERTIES LABELS vehicle TIMEOUT 300)
