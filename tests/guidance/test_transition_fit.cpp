@@ -251,7 +251,8 @@ TEST(TransitionSamples, GeneratedFlightsAreSeededAndRoundTripThroughTheCsv) {
 }
 
 TEST(TransitionSamples, ShippedModelPredictsAFreshFlightsLosses) {
-  // A leg outside the generated set (seed 99): the defaults predict its losses within a few RMSE.
+  // A leg outside the generated set (seed 99): the Bebop's shipped fit predicts its losses within
+  // a few RMSE.
   const sim::VehicleParams vehicle = vehicle::load_vehicle_file(kDeploy + "/vehicles/bebop.yaml");
   SimFlightConfig c = make_sim_flight_config(vehicle, 30.0, "bangbang");
   c.guidance.bangbang.pid_handover_radius_m = 0.0;
@@ -269,7 +270,9 @@ TEST(TransitionSamples, ShippedModelPredictsAFreshFlightsLosses) {
   EXPECT_GT(s->dt_s, 0.1);
   EXPECT_GT(s->dp_m, 0.0);
   EXPECT_LT(s->dv_mps, 0.0);
-  const guidance::TransitionModelParams m = guidance::TransitionCompensationParams{}.pitch_forward;
+  guidance::TransitionCompensationParams shipped;
+  params::load_file(shipped, vehicle::transition_fit_path(kDeploy + "/vehicles/bebop.yaml"));
+  const guidance::TransitionModelParams m = shipped.pitch_forward;
   EXPECT_NEAR(s->dt_s, m.dt_s.at(s->switch_speed_mps, s->rotation_rad), 0.01);
   EXPECT_NEAR(s->dp_m, m.dp_m.at(s->switch_speed_mps, s->rotation_rad), 0.06);
   EXPECT_NEAR(s->dv_mps, m.dv_mps.at(s->switch_speed_mps, s->rotation_rad), 0.06);
