@@ -54,6 +54,13 @@ msg::GuidanceMode to_msg(Mode m) {
 // The parameters with the guidance model built from the vehicle file (and the deliberate model
 // error of guidance.model), and bangbang-comp's transition fit: explicit guidance.compensation
 // keys, else the fit of that vehicle. Without either, bangbang-comp is refused.
+bool predicts_no_loss(const TransitionCompensationParams& c) {
+  YAML::Emitter given, none;
+  given << params::dump(c);
+  none << params::dump(TransitionCompensationParams{});
+  return std::string(given.c_str()) == none.c_str();
+}
+
 GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
   const std::string vehicle_path = resolve_deploy_path(p.vehicle_file);
   const vehicle::VehicleParams v = vehicle::load_vehicle_file(vehicle_path);
@@ -64,10 +71,7 @@ GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
                 vehicle::summary(p.vehicle_file, v), p.guidance.vehicle.mass_kg, p.guidance.model.mass_scale,
                 p.guidance.vehicle.drag_coefficient_kgps, p.guidance.model.drag_scale, p.guidance.vehicle.max_tilt_deg);
 
-  YAML::Emitter given, none;
-  given << params::dump(p.guidance.compensation);
-  none << params::dump(TransitionCompensationParams{});
-  const bool explicit_fit = std::string(given.c_str()) != none.c_str();
+  const bool explicit_fit = !predicts_no_loss(p.guidance.compensation);
   const std::string fit = p.transition_file.empty() ? vehicle::transition_fit_path(vehicle_path)
                                                     : resolve_deploy_path(p.transition_file);
   if (explicit_fit) {
@@ -96,6 +100,16 @@ class GuidanceNode {
       controllers_[variant] = make_controller(gp);
     }
     if (!p.flightplan_file.empty()) pending_ = load_flightplan(resolve_deploy_path(p.flightplan_file));
+    if (pending_ && predicts_no_loss(p_.guidance.compensation)) {
+      for (std::size_t i = 0; i < pending_->waypoints.size(); ++i) {
+        if (pending_->waypoints[i].controller == "bangbang-comp") {
+          throw params::ParamError(p.flightplan_file + ": waypoint " + std::to_string(i) +
+                                   " asks for bangbang-comp, and this vehicle (" + p.vehicle_file +
+                                   ") has no transition fit; make it with swiftlet fit-transition --generate "
+                                   "runs/transition --count 300 --vehicle " + p.vehicle_file + " --store");
+        }
+      }
+    }
     state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
     plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
     setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
