@@ -214,7 +214,7 @@ Case random_case(std::mt19937_64& rng, int i) {
   }
   c.with_loss = (i / 4) % 2 == 1;
   if (c.with_loss) {
-    // Shapes of the fitted models (deploy/params/bebop_transition.yaml): a time loss of a few
+    // Shapes of the fitted models (deploy/vehicles/bebop.transition.yaml): a time loss of a few
     // hundredths to tenths of a second, distance gained and speed lost with the switch speed.
     p.loss.dt0_s = 0.02 + 0.28 * u(rng);
     p.loss.dt_per_mps = 0.01 * u(rng);
