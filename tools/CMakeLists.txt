@@ -42,3 +42,20 @@ add_library(swiftlet_topic STATIC topic/topic_types.cpp topic/echo_yaml.cpp topi
 target_link_libraries(swiftlet_topic PUBLIC swiftlet_common PRIVATE swiftlet_warnings)
 target_sources(swiftlet_cli PRIVATE topic_command.cpp)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_topic)
+
+# MCAP export (`swiftlet export --mcap`, launch's record.mcap): the writer, the recording's
+# topics as channels, and the IDL files embedded as the schemas (generated at build time).
+file(GLOB swiftlet_idl_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/idl/swiftlet/*.idl)
+set(swiftlet_idl_texts ${CMAKE_CURRENT_BINARY_DIR}/generated/idl_texts.cpp)
+add_custom_command(OUTPUT ${swiftlet_idl_texts}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${swiftlet_idl_texts} "-DIDL_FILES=${swiftlet_idl_files}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/mcap/embed_idl.cmake
+  DEPENDS ${swiftlet_idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/embed_idl.cmake
+  COMMENT "embedding idl/swiftlet/*.idl for the MCAP schemas"
+  VERBATIM)
+add_library(swiftlet_mcap STATIC mcap/mcap_writer.cpp mcap/idl_texts.cpp mcap/mcap_export.cpp ${swiftlet_idl_texts})
+target_compile_definitions(swiftlet_mcap PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swiftlet_mcap PUBLIC swiftlet_recording swiftlet_msgs swiftlet_root_include
+  PRIVATE swiftlet_topic nlohmann_json::nlohmann_json PkgConfig::SQLITE3 swiftlet_warnings)
+target_link_libraries(swiftlet_launch PRIVATE swiftlet_mcap)
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_mcap)

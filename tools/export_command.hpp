@@ -3,7 +3,8 @@
 
 namespace swiftlet::tools {
 
-/// `swiftlet export DIR --csv OUTDIR`: one CSV per recorded topic (tools/report/csv_export.hpp).
+/// `swiftlet export DIR --csv OUTDIR`: one CSV per recorded topic (tools/report/csv_export.hpp);
+/// `--mcap FILE`: the recording as one MCAP file (tools/mcap/mcap_export.hpp).
 void add_export_command(CLI::App& app);
 
 }  // namespace swiftlet::tools

@@ -14,6 +14,7 @@
 #include "common/time.hpp"
 #include "components/guidance/flightplan_file.hpp"
 #include "components/recorder/recording.hpp"
+#include "tools/mcap/mcap_export.hpp"
 #include "tools/report/report.hpp"
 #include "tools/self_path.hpp"
 
@@ -706,6 +707,14 @@ void Launcher::remove_segments_of(const Child& ch, const ExitStatus& st) {
   remove_data_sharing_segments(ch.proc->pid(), ch.participant_id);
 }
 
+// record.mcap: recording.mcap beside recording.sqlite, after metrics.json (which it attaches).
+// A run whose MCAP file could not be written completely does not succeed.
+int write_recording_mcap(const std::string& out, int rc) {
+  const auto r = mcap::export_run(out, out + "/recording.mcap");
+  for (const auto& p : r.problems) std::cerr << "launch: recording.mcap: " << p << "\n";
+  return r.problems.empty() || rc != 0 ? rc : 1;
+}
+
 int Launcher::finish() {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   const std::string db = out_ + "/recording.sqlite";
@@ -733,7 +742,8 @@ int Launcher::finish() {
     rec.set_meta("flightplan", s_.flightplan);
     for (const auto& e : events_) rec.add_event(e.t_ns, e.kind, e.detail);
   }
-  return report::finish_run(out_, s_, o_.quiet);
+  const int rc = report::finish_run(out_, s_, o_.quiet);
+  return s_.record_mcap ? write_recording_mcap(out_, rc) : rc;
 }
 
 }  // namespace

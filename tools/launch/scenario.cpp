@@ -91,7 +91,7 @@ Scenario load_scenario(const std::string& path) {
   }
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
-             "crash_speed_mps", "arena", "components", "faults", "expect", "transport"},
+             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record"},
             path);
   Scenario s;
   s.path = path;
@@ -108,6 +108,10 @@ Scenario load_scenario(const std::string& path) {
   s.timeout_s = number(root, "timeout_s", path, 0.1, 86400.0, s.timeout_s);
   s.settle_s = number(root, "settle_s", path, 0.0, 600.0, s.settle_s);
   s.crash_speed_mps = number(root, "crash_speed_mps", path, 0.1, 100.0, s.crash_speed_mps);
+  if (const YAML::Node rec = root["record"]; rec.IsDefined() && !rec.IsNull()) {
+    only_keys(rec, {"mcap"}, path + ": record");
+    s.record_mcap = get<bool>(rec, "mcap", path + ": record", "true or false", false);
+  }
   if (const YAML::Node a = root["arena"]; a.IsDefined()) {
     only_keys(a, {"min", "max"}, path + ": arena");
     for (const char* key : {"min", "max"}) {

@@ -53,6 +53,7 @@ struct Scenario {
   std::vector<ComponentSpec> components;
   std::vector<Fault> faults;
   std::vector<Expectation> expect;
+  bool record_mcap = false;            // record.mcap: also write recording.mcap at the end (docs/mcap.md)
 
   const ComponentSpec* find(const std::string& component) const;
 };

@@ -1,0 +1,394 @@
+#include "tools/mcap/mcap_export.hpp"
+
+#include "common/cdr.hpp"
+#include "components/recorder/recording.hpp"
+#include "tools/mcap/idl_texts.hpp"
+#include "tools/mcap/mcap_writer.hpp"
+#include "tools/topic/topic_types.hpp"
+
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+#ifndef SWIFTLET_VERSION
+#define SWIFTLET_VERSION "unknown"
+#endif
+
+namespace swiftlet::mcap {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kEventsTopic = "run/events";
+
+// What the writer needs of one sample.
+struct Sample {
+  std::uint64_t log_time = 0;
+  std::uint64_t publish_time = 0;
+  std::uint32_t sequence = 0;
+  std::vector<unsigned char> data;
+};
+
+struct Topic {
+  std::string name;
+  std::string type;
+  std::vector<Sample> samples;
+  std::vector<std::string> writers;  // in order of first appearance
+  std::uint64_t undecodable = 0;
+};
+
+// The writer name a sample carries, if any.
+template <class T>
+std::string writer_of(const T&) {
+  return {};
+}
+std::string writer_of(const msg::StateEstimate& m) { return m.writer().to_string(); }
+std::string writer_of(const msg::AttitudeSetpoint& m) { return m.writer().to_string(); }
+std::string writer_of(const msg::GuidanceStatus& m) { return m.writer().to_string(); }
+std::string writer_of(const msg::Health& m) { return m.name().to_string(); }
+std::string writer_of(const msg::ParamReply& m) { return m.responder().to_string(); }
+std::string writer_of(const msg::StepDone& m) { return m.participant().to_string(); }
+
+// Clears the wall-clock fields of a lockstep sample; true when the sample changed.
+template <class T>
+bool clear_wall_clock(T&) {
+  return false;
+}
+bool clear_wall_clock(msg::GuidanceStatus& m) {
+  if (m.solve_time_ns() == 0) return false;
+  m.solve_time_ns(0);
+  return true;
+}
+
+template <class... Ts>
+struct Types {};
+using RecordedTypes = Types<msg::GroundTruth, msg::ImuSample, msg::MocapPose, msg::StateEstimate, msg::AttitudeSetpoint,
+                            msg::GuidanceStatus, msg::MotorCommand, msg::Flightplan, msg::Health, msg::Clock,
+                            msg::StepDone, msg::ParamRequest, msg::ParamReply>;
+
+template <class T>
+void load(const recorder::Recording& rec, Topic& t, bool lockstep, bool keep_wall_clock) {
+  rec.for_each(t.name, [&](const recorder::RawSample& raw) {
+    T m;
+    if (!deserialize(raw.data, m)) {
+      ++t.undecodable;
+      return;
+    }
+    const std::string w = writer_of(m);
+    if (!w.empty() && std::find(t.writers.begin(), t.writers.end(), w) == t.writers.end()) t.writers.push_back(w);
+    Sample s;
+    s.log_time = raw.stamp_ns > 0 ? static_cast<std::uint64_t>(raw.stamp_ns) : 0;
+    const bool wall_publish = !lockstep || keep_wall_clock;
+    s.publish_time = wall_publish && raw.source_ns > 0 ? static_cast<std::uint64_t>(raw.source_ns) : s.log_time;
+    s.sequence = static_cast<std::uint32_t>(raw.seq);
+    if (lockstep && !keep_wall_clock && clear_wall_clock(m)) {
+      s.data = serialize(m);
+    } else {
+      s.data = raw.data;
+    }
+    t.samples.push_back(std::move(s));
+  });
+}
+
+template <class T, class... Rest>
+bool load_as(const std::string& type, const recorder::Recording& rec, Topic& t, bool lockstep, bool keep, Types<T, Rest...>) {
+  if (type == TypeSupportOf<T>::name) {
+    load<T>(rec, t, lockstep, keep);
+    return true;
+  }
+  if constexpr (sizeof...(Rest) > 0) {
+    return load_as(type, rec, t, lockstep, keep, Types<Rest...>{});
+  } else {
+    return false;
+  }
+}
+
+// SQLite's own check of the file; empty when it finds nothing wrong.
+std::string damage_of(const std::string& db) {
+  sqlite3* h = nullptr;
+  std::string out;
+  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    out = h ? sqlite3_errmsg(h) : "cannot open";
+    sqlite3_close(h);
+    return out;
+  }
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v2(h, "PRAGMA quick_check(5)", -1, &s, nullptr) != SQLITE_OK) {
+    out = sqlite3_errmsg(h);
+  } else {
+    int rc;
+    while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
+      const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(s, 0));
+      const std::string line = p ? p : "";
+      if (line != "ok") out += (out.empty() ? "" : "; ") + line;
+    }
+    if (rc != SQLITE_DONE && out.empty()) out = sqlite3_errmsg(h);
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return out;
+}
+
+std::string profile_of(const std::string& topic) {
+  if (const auto* t = tools::find_topic(topic)) return t->profile;
+  // The recorder subscribes the parameter service's topics with the "service" profile; they are
+  // not in the topics table.
+  if (topic == topics::kParamRequest || topic == topics::kParamReply) return "service";
+  return "";
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+// A foxglove.Log message (JSON), so that Foxglove's Log panel lists the run's events.
+std::string log_message(std::uint64_t t_ns, int level, const std::string& name, const std::string& message) {
+  json j;
+  j["timestamp"] = {{"sec", t_ns / 1000000000ull}, {"nsec", t_ns % 1000000000ull}};
+  j["level"] = level;
+  j["message"] = message;
+  j["name"] = name;
+  j["file"] = "";
+  j["line"] = 0;
+  return j.dump();
+}
+
+const char* kLogSchema = R"({
+  "title": "foxglove.Log",
+  "description": "A run event: a launcher event of the recording (fault, flightplan, end, ...) or an expectation of metrics.json",
+  "type": "object",
+  "properties": {
+    "timestamp": {"type": "object", "properties": {"sec": {"type": "integer", "minimum": 0}, "nsec": {"type": "integer", "minimum": 0}}},
+    "level": {"type": "integer", "description": "1 debug, 2 info, 3 warning, 4 error, 5 fatal"},
+    "message": {"type": "string"},
+    "name": {"type": "string", "description": "event kind"},
+    "file": {"type": "string"},
+    "line": {"type": "integer", "minimum": 0}
+  }
+})";
+
+int level_of(const std::string& kind) {
+  if (kind == "fault" || kind == "component-exit" || kind == "restart" || kind == "swap") return 3;
+  return 2;
+}
+
+std::vector<unsigned char> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
+
+}  // namespace
+
+const std::vector<std::string>& wall_clock_keys() {
+  static const std::vector<std::string> keys{"wall_time_s", "stepping_wall_s", "e2e_latency_us"};
+  return keys;
+}
+
+ExportResult export_run(const std::string& run_dir, const std::string& out_file, const ExportOptions& options) {
+  ExportResult r;
+  const std::string db = run_dir + "/recording.sqlite";
+  if (!fs::exists(db)) {
+    r.problems.push_back(db + ": no recording (give a run directory written by swiftlet launch); nothing written");
+    return r;
+  }
+  if (const std::string damage = damage_of(db); !damage.empty()) {
+    r.problems.push_back(db + ": the file is damaged (SQLite: " + damage + "); exporting what can be read");
+  }
+  std::unique_ptr<recorder::Recording> rec;
+  std::map<std::string, std::string> topic_types;
+  try {
+    rec = std::make_unique<recorder::Recording>(db, recorder::Recording::Mode::ReadOnly);
+    topic_types = rec->topics();
+  } catch (const std::exception& e) {
+    r.problems.push_back(std::string(e.what()) + "; nothing written");
+    return r;
+  }
+  std::map<std::string, std::string> meta;
+  std::vector<recorder::Recording::Event> events;
+  try {
+    meta = rec->meta();
+  } catch (const std::exception& e) {
+    r.problems.push_back(db + ": the run's meta table cannot be read (" + e.what() + ")");
+  }
+  try {
+    events = rec->events();
+  } catch (const std::exception& e) {
+    r.problems.push_back(db + ": the run's events cannot be read (" + e.what() + ")");
+  }
+  const auto mode = meta.find("mode");
+  const bool lockstep = mode != meta.end() && mode->second == "lockstep";
+  const bool drop_wall = lockstep && !options.keep_wall_clock;
+
+  // Every topic's samples, decoded once to check them (and to learn the writer names).
+  std::vector<Topic> topics;
+  for (const auto& [name, type] : topic_types) {
+    Topic t{name, type, {}, {}, 0};
+    std::uint64_t expected = 0;
+    bool counted = true;
+    try {
+      expected = rec->count(name);
+    } catch (const std::exception&) {
+      counted = false;
+    }
+    if (!schema_text_of(type)) {
+      r.problems.push_back(name + ": type " + type + " has no IDL in idl/swiftlet/; its " + std::to_string(expected) +
+                           " samples are left out");
+      r.left_out += expected;
+      continue;
+    }
+    try {
+      if (!load_as(type, *rec, t, lockstep, options.keep_wall_clock, RecordedTypes{})) {
+        r.problems.push_back(name + ": type " + type + " is not a type of this build; its " + std::to_string(expected) +
+                             " samples are left out");
+        r.left_out += expected;
+        continue;
+      }
+    } catch (const std::exception& e) {
+      r.problems.push_back(name + ": reading the samples failed after " + std::to_string(t.samples.size() + t.undecodable) +
+                           " (" + e.what() + ")");
+    }
+    const std::uint64_t read = t.samples.size() + t.undecodable;
+    if (t.undecodable) {
+      r.problems.push_back(name + ": " + std::to_string(t.undecodable) + " of " + std::to_string(read) +
+                           " samples do not deserialize as " + type + " and are left out");
+      r.left_out += t.undecodable;
+    }
+    if (!counted) {
+      r.problems.push_back(name + ": the recording cannot count its samples; " + std::to_string(read) + " were read");
+    } else if (read < expected) {
+      r.problems.push_back(name + ": " + std::to_string(expected - read) + " of " + std::to_string(expected) +
+                           " samples cannot be read from the recording and are left out");
+      r.left_out += expected - read;
+    }
+    topics.push_back(std::move(t));
+  }
+
+  // metrics.json, for the attachment and the expectations.
+  std::string metrics_text;
+  json metrics;
+  bool has_metrics = false;
+  if (std::ifstream in(run_dir + "/metrics.json", std::ios::binary); in) {
+    metrics_text.assign(std::istreambuf_iterator<char>(in), {});
+    try {
+      metrics = json::parse(metrics_text);
+      has_metrics = true;
+    } catch (const json::exception& e) {
+      r.problems.push_back(run_dir + "/metrics.json: not JSON (" + std::string(e.what()) + "); attached as it is");
+    }
+  }
+  if (drop_wall && has_metrics && metrics.is_object()) {
+    for (const auto& k : wall_clock_keys()) metrics.erase(k);
+    metrics_text = metrics.dump(2) + "\n";
+  }
+
+  // Sim time of the flight's start: the launcher stamps its events relative to the tick that
+  // published the flightplan, whose stamp_ns is that tick's time.
+  std::uint64_t first_time = UINT64_MAX, last_time = 0, flight_start = UINT64_MAX;
+  for (const auto& t : topics) {
+    for (const auto& s : t.samples) {
+      first_time = std::min(first_time, s.log_time);
+      last_time = std::max(last_time, s.log_time);
+    }
+    if (t.name == topics::kFlightplan && !t.samples.empty()) flight_start = t.samples.front().log_time;
+  }
+  if (first_time == UINT64_MAX) first_time = 0;
+  if (flight_start == UINT64_MAX) flight_start = first_time;
+
+  Topic ev{kEventsTopic, "foxglove.Log", {}, {"launcher"}, 0};
+  for (const auto& e : events) {
+    Sample s;
+    s.log_time = flight_start + static_cast<std::uint64_t>(std::max<std::int64_t>(0, e.t_ns));
+    s.publish_time = s.log_time;
+    s.sequence = static_cast<std::uint32_t>(ev.samples.size());
+    s.data = bytes_of(log_message(s.log_time, level_of(e.kind), e.kind, e.detail));
+    ev.samples.push_back(std::move(s));
+  }
+  if (has_metrics && metrics.contains("expectations") && metrics["expectations"].is_array()) {
+    for (const auto& x : metrics["expectations"]) {
+      const bool held = x.value("held", false);
+      const std::string text = x.value("metric", std::string()) + " " + x.value("wanted", std::string()) + ": got " +
+                               x.value("got", std::string()) + (held ? ", held" : ", FAILED");
+      Sample s;
+      s.log_time = std::max(last_time, flight_start);
+      s.publish_time = s.log_time;
+      s.sequence = static_cast<std::uint32_t>(ev.samples.size());
+      s.data = bytes_of(log_message(s.log_time, held ? 2 : 4, "expectation", text));
+      ev.samples.push_back(std::move(s));
+    }
+  }
+  std::stable_sort(ev.samples.begin(), ev.samples.end(),
+                   [](const Sample& a, const Sample& b) { return a.log_time < b.log_time; });
+
+  // Write: schemas and channels first, then every message in log_time order (ties: channel
+  // order, then recording order), the attachment and the metadata.
+  const fs::path out_path(out_file);
+  const std::string partial = out_file + ".partial";
+  try {
+    if (out_path.has_parent_path()) fs::create_directories(out_path.parent_path());
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(partial + ": cannot write");
+    Writer w(out, {"", std::string("swiftlet ") + SWIFTLET_VERSION, options.chunk_size});
+    std::map<std::string, std::uint16_t> schemas;
+    std::vector<std::uint16_t> channel_of;
+    for (const auto& t : topics) {
+      auto it = schemas.find(t.type);
+      if (it == schemas.end()) it = schemas.emplace(t.type, w.add_schema(t.type, "omgidl", *schema_text_of(t.type))).first;
+      std::map<std::string, std::string> md{{"type", t.type}};
+      if (const std::string p = profile_of(t.name); !p.empty()) md["qos_profile"] = p;
+      if (!t.writers.empty()) md["writers"] = join(t.writers);
+      channel_of.push_back(w.add_channel(it->second, t.name, "cdr", md));
+    }
+    const std::uint16_t log_schema = w.add_schema("foxglove.Log", "jsonschema", kLogSchema);
+    channel_of.push_back(w.add_channel(log_schema, kEventsTopic, "json", {{"writers", "launcher"}}));
+    topics.push_back(std::move(ev));
+
+    struct Ref {
+      std::uint64_t log_time;
+      std::uint32_t topic;
+      std::uint32_t index;
+    };
+    std::vector<Ref> order;
+    for (std::uint32_t i = 0; i < topics.size(); ++i) {
+      for (std::uint32_t k = 0; k < topics[i].samples.size(); ++k) order.push_back({topics[i].samples[k].log_time, i, k});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.log_time < b.log_time; });
+    for (const auto& ref : order) {
+      const Sample& s = topics[ref.topic].samples[ref.index];
+      w.add_message(channel_of[ref.topic], s.sequence, s.log_time, s.publish_time, s.data);
+    }
+    const std::uint64_t end_time = std::max(last_time, flight_start);
+    if (!metrics_text.empty()) w.add_attachment(end_time, 0, "metrics.json", "application/json", bytes_of(metrics_text));
+    std::map<std::string, std::string> run_meta;
+    for (const auto& [k, v] : meta) {
+      if (drop_wall && std::find(wall_clock_keys().begin(), wall_clock_keys().end(), k) != wall_clock_keys().end()) continue;
+      run_meta[k] = v;
+    }
+    if (!run_meta.empty()) w.add_metadata("run", run_meta);
+    w.add_metadata("export", {{"source", "recording.sqlite"},
+                              {"samples_left_out", std::to_string(r.left_out)},
+                              {"wall_clock", drop_wall ? "left out (lockstep)" : "kept"}});
+    w.finish();
+    r.messages = w.message_count();
+    r.channels = channel_of.size();
+    r.bytes = w.bytes_written();
+    out.close();
+    if (!out) throw std::runtime_error(partial + ": write failed");
+    fs::rename(partial, out_path);
+    r.written = true;
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove(partial, ec);
+    r.problems.push_back(out_file + ": " + e.what() + "; nothing written");
+    r.written = false;
+  }
+  return r;
+}
+
+}  // namespace swiftlet::mcap
