@@ -6,7 +6,8 @@
 // export --csv` of the same run), every decoded message is compared with the CSV export: every
 // topic, every column, every row.
 //
-// usage: node check_mcap.mjs FILE.mcap [CSV_DIR]
+// usage: node check_mcap.mjs FILE.mcap [CSV_DIR] [--writers TOPIC=N ...]
+//   --writers TOPIC=N: the channel's "writers" metadata names N writers (a failover run)
 // Prints one summary line; exits 1 with the first differences when anything disagrees.
 
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
@@ -16,7 +17,14 @@ import { crc32 } from "@foxglove/crc";
 import fs from "node:fs";
 import path from "node:path";
 
-const [file, csvDir] = process.argv.slice(2);
+const args = process.argv.slice(2);
+const wantWriters = new Map();
+for (let i = args.indexOf("--writers"); i >= 0; i = args.indexOf("--writers")) {
+  const [topic, n] = args[i + 1].split("=");
+  wantWriters.set(topic, Number(n));
+  args.splice(i, 2);
+}
+const [file, csvDir] = args;
 if (!file) {
   console.error("usage: node check_mcap.mjs FILE.mcap [CSV_DIR]");
   process.exit(2);
@@ -86,9 +94,9 @@ try {
   finish("");
 }
 if (indexed.chunkIndexes.length === 0) fail("no chunk indexes");
-if (indexed.chunkIndexes.length !== count("Chunk")) fail("chunk indexes and chunks differ in number");
 const stats = indexed.statistics;
 if (!stats) fail("no Statistics record");
+else if (indexed.chunkIndexes.length !== stats.chunkCount) fail("chunk indexes and Statistics.chunk_count differ");
 const indexedCounts = new Map();
 let lastTime = -1n;
 for await (const m of indexed.readMessages()) {
@@ -116,6 +124,13 @@ for (const a of attachments) {
       fail(`attachment ${a.name}: not JSON (${e.message})`);
     }
   }
+}
+
+for (const [topic, n] of wantWriters) {
+  const c = [...indexed.channelsById.values()].find((x) => x.topic === topic);
+  const w = c?.metadata.get("writers") ?? "";
+  if (w.split(",").filter(Boolean).length !== n) fail(`${topic}: writers "${w}" in the channel metadata, wanted ${n}`);
+  else console.log(`check_mcap: ${topic}: writers ${w}, qos_profile ${c.metadata.get("qos_profile")}`);
 }
 
 // 3. Every message of every channel decoded from its schema.
@@ -176,7 +191,7 @@ for (const [id, channel] of indexed.channelsById) {
 
 if (!csvDir) {
   finish(`${file}: ${indexed.channelsById.size} channels, ${decodedCount} of ${streamMessages.length} messages decoded, ` +
-    `${count("Chunk")} chunks, ${attachments.length} attachments, ${metadata.length} metadata records`);
+    `${indexed.chunkIndexes.length} chunks, ${attachments.length} attachments, ${metadata.length} metadata records`);
 }
 
 // 4. The CSV export of the same run, cell by cell.

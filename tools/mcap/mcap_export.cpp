@@ -187,7 +187,7 @@ std::vector<unsigned char> bytes_of(const std::string& s) { return {s.begin(), s
 }  // namespace
 
 const std::vector<std::string>& wall_clock_keys() {
-  static const std::vector<std::string> keys{"wall_time_s", "stepping_wall_s", "e2e_latency_us"};
+  static const std::vector<std::string> keys{"wall_time_s", "stepping_wall_s"};
   return keys;
 }
 
