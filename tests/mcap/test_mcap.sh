@@ -73,13 +73,16 @@ db.commit()
 EOF
     expect_fail bad-sample "estimator/state: 3 of" "$out/bad-sample" --mcap "$out/bad-sample/run.mcap"
     check "$out/bad-sample/run.mcap"
-    # 3. A truncated recording (the first half of the file): what can be read, and a reader accepts it.
+    # 3. A recording cut short (its last tenth lost): the samples on the pages present, in a file
+    #    a reader accepts.
     mkdir -p "$out/truncated"
     size=$(wc -c <"$out/r/recording.sqlite")
-    head -c $((size / 2)) "$out/r/recording.sqlite" >"$out/truncated/recording.sqlite"
-    expect_fail truncated "recording.sqlite" "$out/truncated" --mcap "$out/truncated/run.mcap"
-    if [ -e "$out/truncated/run.mcap" ]; then check "$out/truncated/run.mcap"; else echo "truncated: no file written"; fi
+    head -c $((size * 9 / 10)) "$out/r/recording.sqlite" >"$out/truncated/recording.sqlite"
+    expect_fail truncated "cut short" "$out/truncated" --mcap "$out/truncated/run.mcap"
+    grep -F "could be read from the pages present" "$out/truncated.err"
+    [ -s "$out/truncated/run.mcap" ] || { echo "truncated: no file written"; exit 1; }
     [ ! -e "$out/truncated/run.mcap.partial" ] || { echo "truncated: a .partial file was left"; exit 1; }
+    check "$out/truncated/run.mcap"
     # 4. Not a database at all.
     mkdir -p "$out/garbage"
     head -c 4096 /dev/urandom >"$out/garbage/recording.sqlite"

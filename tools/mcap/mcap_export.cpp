@@ -16,6 +16,8 @@
 #include <map>
 #include <sstream>
 
+#include <unistd.h>
+
 #ifndef SWIFTLET_VERSION
 #define SWIFTLET_VERSION "unknown"
 #endif
@@ -137,6 +139,35 @@ std::string damage_of(const std::string& db) {
   return out;
 }
 
+// A recording cut short (a full disk, a copy that did not finish) has fewer pages than its header
+// says, and SQLite then refuses the whole file. A copy whose header counts only the pages present
+// opens, and every row on those pages reads. Returns the copy's path (empty when the file is not
+// cut short) and says what it did in note.
+std::string truncated_copy(const std::string& db, std::string& note) {
+  std::ifstream in(db, std::ios::binary);
+  std::string head(100, '\0');
+  if (!in.read(head.data(), 100)) return {};
+  if (head.compare(0, 16, std::string("SQLite format 3\0", 16)) != 0) return {};
+  const auto byte = [&](int i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(head[i])); };
+  std::uint32_t page = (byte(16) << 8) | byte(17);
+  if (page == 1) page = 65536;
+  const std::uint32_t pages = (byte(28) << 24) | (byte(29) << 16) | (byte(30) << 8) | byte(31);
+  const std::uint64_t size = fs::file_size(db);
+  const std::uint64_t present = size / page;
+  if (page < 512 || present >= pages || present == 0) return {};
+  const fs::path copy = fs::temp_directory_path() / ("swiftlet-export-" + std::to_string(::getpid()) + ".sqlite");
+  in.seekg(0);
+  std::string data(present * page, '\0');
+  if (!in.read(data.data(), static_cast<std::streamsize>(data.size()))) return {};
+  for (int i = 0; i < 4; ++i) data[28 + i] = static_cast<char>((present >> (8 * (3 - i))) & 0xFF);
+  data[18] = data[19] = 1;  // a rollback journal, not WAL: a read-only open then leaves no -wal and -shm files
+  std::ofstream out(copy, std::ios::binary | std::ios::trunc);
+  if (!out.write(data.data(), static_cast<std::streamsize>(data.size()))) return {};
+  note = db + ": the file is cut short (" + std::to_string(present) + " of " + std::to_string(pages) +
+         " pages of " + std::to_string(page) + " bytes); exporting the samples on the pages present";
+  return copy.string();
+}
+
 std::string profile_of(const std::string& topic) {
   if (const auto* t = tools::find_topic(topic)) return t->profile;
   // The recorder subscribes the parameter service's topics with the "service" profile; they are
@@ -203,12 +234,29 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
   }
   std::unique_ptr<recorder::Recording> rec;
   std::map<std::string, std::string> topic_types;
+  std::string salvage;  // a copy of a cut-short recording, removed at the end
+  struct Remove {
+    std::string& path;
+    ~Remove() {
+      std::error_code ec;
+      if (!path.empty()) fs::remove(path, ec);
+    }
+  } remove_salvage{salvage};
   try {
     rec = std::make_unique<recorder::Recording>(db, recorder::Recording::Mode::ReadOnly);
     topic_types = rec->topics();
   } catch (const std::exception& e) {
-    r.problems.push_back(std::string(e.what()) + "; nothing written");
-    return r;
+    std::string note;
+    salvage = truncated_copy(db, note);
+    try {
+      if (salvage.empty()) throw;
+      rec = std::make_unique<recorder::Recording>(salvage, recorder::Recording::Mode::ReadOnly);
+      topic_types = rec->topics();
+      r.problems.push_back(note);
+    } catch (const std::exception&) {
+      r.problems.push_back(std::string(e.what()) + "; nothing written");
+      return r;
+    }
   }
   std::map<std::string, std::string> meta;
   std::vector<recorder::Recording::Event> events;
@@ -268,6 +316,13 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
       r.left_out += expected - read;
     }
     topics.push_back(std::move(t));
+  }
+
+  if (!salvage.empty()) {
+    std::uint64_t n = 0;
+    for (const auto& t : topics) n += t.samples.size();
+    r.problems.push_back(db + ": " + std::to_string(n) + " samples on " + std::to_string(topics.size()) +
+                         " topics could be read from the pages present; the rest of the recording is lost");
   }
 
   // metrics.json, for the attachment and the expectations.
