@@ -6,8 +6,10 @@
 // export --csv` of the same run), every decoded message is compared with the CSV export: every
 // topic, every column, every row.
 //
-// usage: node check_mcap.mjs FILE.mcap [CSV_DIR] [--writers TOPIC=N ...]
+// usage: node check_mcap.mjs FILE.mcap [CSV_DIR] [--writers TOPIC=N ...] [--layout LAYOUT.json]
 //   --writers TOPIC=N: the channel's "writers" metadata names N writers (a failover run)
+//   --layout FILE: every message path of the Foxglove layout resolves to a field of the file's
+//     schemas (or of its user script's output), and the user script runs on the decoded messages
 // Prints one summary line; exits 1 with the first differences when anything disagrees.
 
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
@@ -23,6 +25,11 @@ for (let i = args.indexOf("--writers"); i >= 0; i = args.indexOf("--writers")) {
   const [topic, n] = args[i + 1].split("=");
   wantWriters.set(topic, Number(n));
   args.splice(i, 2);
+}
+let layoutFile = null;
+if (args.indexOf("--layout") >= 0) {
+  layoutFile = args[args.indexOf("--layout") + 1];
+  args.splice(args.indexOf("--layout"), 2);
 }
 const [file, csvDir] = args;
 if (!file) {
@@ -189,9 +196,106 @@ for (const [id, channel] of indexed.channelsById) {
   });
 }
 
+
+// 3b. The Foxglove layout against this file.
+let layoutSummary = "";
+if (layoutFile) {
+  const layout = JSON.parse(fs.readFileSync(layoutFile, "utf8"));
+  const channelByTopic = new Map([...indexed.channelsById.values()].map((c) => [c.topic, c]));
+  // User scripts: inputs must be channels; the output's fields come from its Output type.
+  const scripts = new Map(); // output topic -> {fields: Map(name -> type), run}
+  for (const node of Object.values(layout.userNodes ?? {})) {
+    const src = node.sourceCode;
+    const outType = /type Output = \{([^}]*)\}/.exec(src);
+    if (!outType) { fail(`user script ${node.name}: no "type Output = {...}"`); continue; }
+    const fields = new Map(outType[1].split(";").map((x) => x.trim()).filter(Boolean).map((x) => {
+      const [n, t] = x.split(":").map((y) => y.trim());
+      return [n, { name: n, type: t === "number" ? "float64" : t, isComplex: false }];
+    }));
+    const js = src.replace(/^type .*$/gm, "").replace(/^export const /gm, "const ")
+      .replace(/export default function script\(event: \w+\): \w+ \{/, "function script(event) {");
+    let mod;
+    try {
+      mod = new Function(`${js}\nreturn { inputs, output, script };`)();
+    } catch (e) {
+      fail(`user script ${node.name} does not run as JavaScript once its types are removed: ${e.message}`);
+      continue;
+    }
+    let n = 0, maxPitch = 0;
+    for (const t of mod.inputs) {
+      const d = decoded.get(t);
+      if (!d) { fail(`user script ${node.name}: input ${t} is not a channel of the file`); continue; }
+      for (const message of d.objects) {
+        const out = mod.script({ topic: t, message });
+        for (const [k, f] of fields) {
+          if (f.type === "float64" && !Number.isFinite(out[k])) { fail(`user script ${node.name}: ${k} is ${out[k]} for a ${t} message`); break; }
+        }
+        maxPitch = Math.max(maxPitch, Math.abs(out.pitch_deg ?? 0));
+        n++;
+      }
+    }
+    if (maxPitch < 1) fail(`user script ${node.name}: the pitch never exceeds 1 deg (${maxPitch})`);
+    scripts.set(mod.output, { fields });
+    layoutSummary += `; user script ${node.name} ran on ${n} messages (largest |pitch| ${maxPitch.toFixed(1)} deg)`;
+  }
+  const resolve = (p, where) => {
+    const m = /^((?:\/?[A-Za-z0-9_-]+)(?:\/[A-Za-z0-9_-]*)*)(.*)$/.exec(p);
+    if (!m) return fail(`${where}: path ${p} has no topic`);
+    const [, topic, rest] = m;
+    let fieldsOf;
+    if (scripts.has(topic)) {
+      const f = scripts.get(topic).fields;
+      fieldsOf = (struct) => (struct === null ? [...f.values()] : null);
+    } else {
+      const d = decoded.get(topic);
+      if (!d) return fail(`${where}: topic ${topic} of ${p} is not a decoded channel of the file`);
+      const defs = new Map(d.definitions.map((x) => [x.name, x]));
+      fieldsOf = (struct) => defs.get(struct ?? d.schema.name)?.definitions;
+    }
+    let struct = null, field = null;
+    const parts = rest.match(/\.@[A-Za-z]+|\.[A-Za-z0-9_]+|\[\d+\]|\{[^}]*\}/g) ?? [];
+    if (parts.join("") !== rest) return fail(`${where}: path ${p} is not of the message path syntax this check knows`);
+    for (const part of parts) {
+      if (part.startsWith(".@")) continue;
+      if (part.startsWith("{")) {
+        const fm = /^\{([A-Za-z0-9_]+)==("[^"]*"|\d+)\}$/.exec(part);
+        if (!fm || !(fieldsOf(struct) ?? []).some((x) => x.name === fm[1])) return fail(`${where}: filter ${part} of ${p} names no field`);
+        continue;
+      }
+      if (part.startsWith("[")) {
+        const i = Number(part.slice(1, -1));
+        if (!field?.isArray || (field.arrayLengths && i >= field.arrayLengths[0])) return fail(`${where}: ${part} of ${p} is out of the field's bounds`);
+        continue;
+      }
+      field = (fieldsOf(struct) ?? []).find((x) => x.name === part.slice(1));
+      if (!field) return fail(`${where}: ${p}: no field ${part.slice(1)}`);
+      struct = field.isComplex ? field.type : null;
+    }
+    return true;
+  };
+  let paths = 0;
+  for (const [id, c] of Object.entries(layout.configById)) {
+    if (id.startsWith("Plot!")) {
+      for (const s of c.paths) { paths++; resolve(s.value, id); }
+      if (c.xAxisVal === "custom") { paths++; resolve(c.xAxisPath.value, id); }
+    } else if (id.startsWith("RosOut!")) {
+      const ch = channelByTopic.get(c.topicToRender);
+      const sc = ch && indexed.schemasById.get(ch.schemaId);
+      if (!sc || sc.name !== "foxglove.Log") fail(`${id}: ${c.topicToRender} is not a foxglove.Log channel`);
+    }
+  }
+  // Every panel of the mosaic has a config, and every config is in the mosaic.
+  const inMosaic = [];
+  const walk = (n) => (typeof n === "string" ? inMosaic.push(n) : (walk(n.first), walk(n.second)));
+  walk(layout.layout);
+  for (const id of inMosaic) if (!(id in layout.configById)) fail(`layout: panel ${id} has no config`);
+  for (const id of Object.keys(layout.configById)) if (!inMosaic.includes(id)) fail(`layout: panel ${id} is not placed`);
+  layoutSummary = `; layout ${path.basename(layoutFile)}: ${inMosaic.length} panels, ${paths} message paths resolve` + layoutSummary;
+}
+
 if (!csvDir) {
   finish(`${file}: ${indexed.channelsById.size} channels, ${decodedCount} of ${streamMessages.length} messages decoded, ` +
-    `${indexed.chunkIndexes.length} chunks, ${attachments.length} attachments, ${metadata.length} metadata records`);
+    `${indexed.chunkIndexes.length} chunks, ${attachments.length} attachments, ${metadata.length} metadata records` + layoutSummary);
 }
 
 // 4. The CSV export of the same run, cell by cell.
@@ -375,4 +479,4 @@ for (const [topic, d] of decoded) {
 for (const f of csvFiles) fail(`${f}: a CSV file without a channel in the MCAP file`);
 
 finish(`${file}: ${indexed.channelsById.size} channels, ${decodedCount} of ${streamMessages.length} messages decoded; ` +
-  `${topicsCompared} topics (${tables} CSV files) agree with ${csvDir}: ${compared} rows, ${cells} cells`);
+  `${topicsCompared} topics (${tables} CSV files) agree with ${csvDir}: ${compared} rows, ${cells} cells` + layoutSummary);

@@ -41,7 +41,7 @@ case "$case_" in
     "$cli" export "$out/a" --mcap "$out/a/export.mcap"
     "$cli" export "$out/a" --csv "$out/a/csv"
     cmp "$out/a/recording.mcap" "$out/a/export.mcap" || { echo "export --mcap differs from launch's recording.mcap"; exit 1; }
-    check "$out/a/export.mcap" "$out/a/csv"
+    check "$out/a/export.mcap" "$out/a/csv" --layout "$root/deploy/foxglove/swiftlet-layout.json"
     ;;
   failover)
     launch f "$root/deploy/scenarios/failover.yaml" "$da" || { cat "$out/f.log"; exit 1; }
