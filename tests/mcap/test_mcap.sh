@@ -6,7 +6,8 @@
 #              files are byte-identical, equal to `export --mcap`, and agree with the CSV export
 #   failover   a lockstep failover run (two guidance writers on one topic) agrees with its CSVs
 #   bad-input  no recording, a truncated recording, an undecodable sample: non-zero exit, a
-#              message naming what and how many, and no file a reader rejects
+#              message naming what and how many, and no file a reader rejects; and a recording
+#              of an earlier recorder (no source_ns) exports whole
 # Exits 77 (skipped, with the reason) when node or the Node packages are missing.
 set -euo pipefail
 cli="$1"; out="$2"; case_="$3"; da="$4"; db="${5:-}"
@@ -83,7 +84,14 @@ EOF
     [ -s "$out/truncated/run.mcap" ] || { echo "truncated: no file written"; exit 1; }
     [ ! -e "$out/truncated/run.mcap.partial" ] || { echo "truncated: a .partial file was left"; exit 1; }
     check "$out/truncated/run.mcap"
-    # 4. Not a database at all.
+    # 4. A recording from before the samples had source_ns (an earlier recorder): exported whole.
+    mkdir -p "$out/old"
+    cp "$out/r/recording.sqlite" "$out/old/"
+    python3 -c 'import sqlite3, sys; db = sqlite3.connect(sys.argv[1]); db.execute("ALTER TABLE samples DROP COLUMN source_ns"); db.commit()' \
+      "$out/old/recording.sqlite"
+    "$cli" export "$out/old" --mcap "$out/old/run.mcap" --csv "$out/old/csv"
+    check "$out/old/run.mcap" "$out/old/csv"
+    # 5. Not a database at all.
     mkdir -p "$out/garbage"
     head -c 4096 /dev/urandom >"$out/garbage/recording.sqlite"
     expect_fail garbage "recording.sqlite" "$out/garbage" --mcap "$out/garbage/run.mcap"
