@@ -177,5 +177,30 @@ FAKE_UID=1000 run_script
 check "sudo: status 0" test "$rc" -eq 0
 check "sudo: apt-get install goes through sudo" has "sudo apt-get install -y -q --no-install-recommends ${wanted[$((n - 1))]}" "$calls"
 
+# 8. node without npm (Debian 12 packages npm apart from nodejs): Debian's npm is installed.
+prepare node_without_npm "$n"
+printf '#!/usr/bin/env bash\necho "node $*" >>"$STATE/calls.txt"\n' >"$case_dir/bin/node"
+chmod +x "$case_dir/bin/node"
+run_script
+check "node without npm: status 0" test "$rc" -eq 0
+check "node without npm: says why" has "node came without npm" "$out"
+check "node without npm: apt-get installs npm" has "apt-get install -y -q --no-install-recommends npm" "$calls"
+
+# 9. node with its own npm (NodeSource's nodejs): no apt-get; npm ci in tests/mcap, whose failure
+#    (the stand-in fails, so the real tree is not touched) is a warning, not an error.
+prepare node_with_npm "$n"
+printf '#!/usr/bin/env bash\necho "node $*" >>"$STATE/calls.txt"\n' >"$case_dir/bin/node"
+printf '#!/usr/bin/env bash\necho "npm $*" >>"$STATE/calls.txt"\nexit 1\n' >"$case_dir/bin/npm"
+chmod +x "$case_dir/bin/node" "$case_dir/bin/npm"
+run_script
+check "node with npm: status 0" test "$rc" -eq 0
+check "node with npm: apt-get is not called" lacks "apt-get" "$calls"
+check "node with npm: the Node packages are installed or npm ci is tried" has "tests/mcap" "$out"
+
+# 10. No node at all: the mcap tests will be skipped, and nothing fails.
+prepare no_node "$n"; run_script
+check "no node: status 0" test "$rc" -eq 0
+check "no node: says the mcap tests will be skipped" has "mcap.* tests" "$out"
+
 echo "install: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
