@@ -53,9 +53,11 @@ add_custom_command(OUTPUT ${swiftlet_idl_texts}
   DEPENDS ${swiftlet_idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/mcap/embed_idl.cmake
   COMMENT "embedding idl/swiftlet/*.idl for the MCAP schemas"
   VERBATIM)
-add_library(swiftlet_mcap STATIC mcap/mcap_writer.cpp mcap/idl_texts.cpp mcap/mcap_export.cpp ${swiftlet_idl_texts})
+add_library(swiftlet_mcap STATIC mcap/mcap_writer.cpp mcap/mcap_reader.cpp mcap/idl_texts.cpp mcap/mcap_export.cpp
+  mcap/mcap_import.cpp ${swiftlet_idl_texts})
 target_compile_definitions(swiftlet_mcap PRIVATE SWIFTLET_VERSION="${PROJECT_VERSION}")
 target_link_libraries(swiftlet_mcap PUBLIC swiftlet_recording swiftlet_msgs swiftlet_root_include
   PRIVATE swiftlet_topic nlohmann_json::nlohmann_json PkgConfig::SQLITE3 swiftlet_warnings)
 target_link_libraries(swiftlet_launch PRIVATE swiftlet_mcap)
+target_sources(swiftlet_cli PRIVATE import_command.cpp)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_mcap)

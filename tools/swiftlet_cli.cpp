@@ -3,6 +3,7 @@
 #include "tools/ctl_command.hpp"
 #include "tools/demo_command.hpp"
 #include "tools/export_command.hpp"
+#include "tools/import_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
 #include "tools/param_command.hpp"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_fit_transition_command(app);
   swiftlet::tools::add_report_command(app);
   swiftlet::tools::add_export_command(app);
+  swiftlet::tools::add_import_command(app);
   swiftlet::tools::add_compare_command(app);
   swiftlet::tools::add_sweep_command(app);
   swiftlet::tools::add_param_command(app);

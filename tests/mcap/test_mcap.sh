@@ -3,7 +3,8 @@
 # and Foxglove's omgidl libraries, installed by ./swiftlet's setup into tests/mcap/node_modules).
 # usage: test_mcap.sh SWIFTLET_CLI OUT_DIR CASE DOMAIN_A [DOMAIN_B]
 #   rectangle  two lockstep 3-lap rectangle runs with record.mcap: true; launch's recording.mcap
-#              files are byte-identical, equal to `export --mcap`, and agree with the CSV export
+#              files are byte-identical, equal to `export --mcap`, and agree with the CSV export;
+#              `import` of the file and a new export give it back byte for byte
 #   failover   a lockstep failover run (two guidance writers on one topic) agrees with its CSVs
 #   bad-input  no recording, a truncated recording, an undecodable sample: non-zero exit, a
 #              message naming what and how many, and no file a reader rejects; and a recording
@@ -43,6 +44,11 @@ case "$case_" in
     "$cli" export "$out/a" --csv "$out/a/csv"
     cmp "$out/a/recording.mcap" "$out/a/export.mcap" || { echo "export --mcap differs from launch's recording.mcap"; exit 1; }
     check "$out/a/export.mcap" "$out/a/csv" --layout "$root/deploy/foxglove/swiftlet-layout.json"
+    # The other way: import gives a recording whose export is the same file, byte for byte.
+    "$cli" import "$out/a/export.mcap" --out "$out/imported"
+    "$cli" export "$out/imported" --mcap "$out/imported/again.mcap"
+    cmp "$out/a/export.mcap" "$out/imported/again.mcap" || { echo "import then export differs from the export"; exit 1; }
+    echo "rectangle: import then export gives the exported file back byte for byte"
     ;;
   failover)
     launch f "$root/deploy/scenarios/failover.yaml" "$da" || { cat "$out/f.log"; exit 1; }
@@ -91,7 +97,17 @@ EOF
       "$out/old/recording.sqlite"
     "$cli" export "$out/old" --mcap "$out/old/run.mcap" --csv "$out/old/csv"
     check "$out/old/run.mcap" "$out/old/csv"
-    # 5. Not a database at all.
+    # 5. Import of a file that is not MCAP, and of an MCAP file cut short: status 2, nothing written.
+    "$cli" export "$out/r" --mcap "$out/r/run.mcap"
+    head -c 5000 "$out/r/run.mcap" >"$out/cut.mcap"
+    rc=0; "$cli" import "$out/cut.mcap" --out "$out/imp-cut" 2>"$out/imp-cut.err" || rc=$?
+    [ "$rc" -eq 2 ] && grep -qF "cut short" "$out/imp-cut.err" && [ ! -e "$out/imp-cut/recording.sqlite" ] \
+      || { echo "import of a cut MCAP file: status $rc"; cat "$out/imp-cut.err"; exit 1; }
+    echo "import cut: status 2: $(head -1 "$out/imp-cut.err")"
+    rc=0; "$cli" import "$out/r/recording.sqlite" --out "$out/imp-sqlite" 2>"$out/imp-sqlite.err" || rc=$?
+    [ "$rc" -eq 2 ] && grep -qF "not an MCAP file" "$out/imp-sqlite.err" || { echo "import of a non-MCAP file: status $rc"; exit 1; }
+    echo "import not-mcap: status 2: $(head -1 "$out/imp-sqlite.err")"
+    # 6. Not a database at all.
     mkdir -p "$out/garbage"
     head -c 4096 /dev/urandom >"$out/garbage/recording.sqlite"
     expect_fail garbage "recording.sqlite" "$out/garbage" --mcap "$out/garbage/run.mcap"
