@@ -107,7 +107,16 @@ EOF
     rc=0; "$cli" import "$out/r/recording.sqlite" --out "$out/imp-sqlite" 2>"$out/imp-sqlite.err" || rc=$?
     [ "$rc" -eq 2 ] && grep -qF "not an MCAP file" "$out/imp-sqlite.err" || { echo "import of a non-MCAP file: status $rc"; exit 1; }
     echo "import not-mcap: status 2: $(head -1 "$out/imp-sqlite.err")"
-    # 6. Not a database at all.
+    # 6. A scenario's record: key takes mcap: true or false, nothing else.
+    printf 'flightplan: flightplans/forward.yaml\nrecord: {mcap: sometimes}\n' >"$out/bad-record.yaml"
+    printf 'flightplan: flightplans/forward.yaml\nrecord: {csv: true}\n' >"$out/bad-record-key.yaml"
+    for f in bad-record bad-record-key; do
+      rc=0; "$cli" launch "$out/$f.yaml" --quiet --domain "$da" --out "$out/$f" >"$out/$f.log" 2>&1 || rc=$?
+      [ "$rc" -eq 2 ] && grep -qE "must be true or false|unknown key 'csv'; known keys: mcap" "$out/$f.log" \
+        || { echo "$f: status $rc"; cat "$out/$f.log"; exit 1; }
+      echo "$f: status 2: $(head -1 "$out/$f.log")"
+    done
+    # 7. Not a database at all.
     mkdir -p "$out/garbage"
     head -c 4096 /dev/urandom >"$out/garbage/recording.sqlite"
     expect_fail garbage "recording.sqlite" "$out/garbage" --mcap "$out/garbage/run.mcap"

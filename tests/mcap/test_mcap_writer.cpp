@@ -1,12 +1,16 @@
-// The MCAP writer's framing, byte by byte where the specification fixes it; the structure as a
-// whole is read by @mcap/core in test_mcap.sh.
+// The MCAP writer's framing, byte by byte where the specification fixes it, and the reader of
+// `swiftlet import` on what the writer wrote; the structure as a whole is read by @mcap/core in
+// test_mcap.sh.
 
 #include "tools/mcap/idl_texts.hpp"
+#include "tools/mcap/mcap_reader.hpp"
 #include "tools/mcap/mcap_writer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace swiftlet::mcap {
@@ -99,6 +103,62 @@ TEST(IdlTexts, EveryTopicTypeHasItsSchema) {
     EXPECT_NE(s->find("module swiftlet"), std::string::npos) << t;
   }
   EXPECT_FALSE(schema_text_of("swiftlet::msg::NoSuchType"));
+}
+
+}  // namespace
+}  // namespace swiftlet::mcap
+
+namespace swiftlet::mcap {
+namespace {
+
+// The reader of `swiftlet import` gives back what the writer wrote, across several chunks.
+TEST(McapReader, ReadsWhatTheWriterWrote) {
+  const std::string path = ::testing::TempDir() + "/swiftlet_mcap_reader.mcap";
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    Writer w(out, {"", "test", 300});
+    const auto s = w.add_schema("swiftlet::msg::ImuSample", "omgidl", "IDL");
+    const auto c = w.add_channel(s, "sensors/imu", "cdr", {{"qos_profile", "sensor"}, {"writers", "plant"}});
+    for (std::uint32_t i = 0; i < 50; ++i) {
+      const unsigned char data[] = {0, 1, 0, 0, static_cast<unsigned char>(i)};
+      w.add_message(c, i, 10u * i, 10u * i + 1, data);
+    }
+    const unsigned char json[] = {'{', '}'};
+    w.add_attachment(500, 0, "metrics.json", "application/json", json);
+    w.add_metadata("run", {{"mode", "lockstep"}});
+    w.finish();
+  }
+  std::vector<Message> messages;
+  std::vector<Channel> channels;
+  std::string attachment, mode;
+  read_mcap(path, {[](const Schema& s) { EXPECT_EQ(s.name, "swiftlet::msg::ImuSample"); },
+                   [&](const Channel& c) { channels.push_back(c); },
+                   [&](const Message& m) { messages.push_back(m); },
+                   [&](const Attachment& a) { attachment = a.name + "=" + a.data; },
+                   [&](const std::string& name, const std::map<std::string, std::string>& m) {
+                     if (name == "run") mode = m.at("mode");
+                   }});
+  ASSERT_EQ(channels.size(), 1u);
+  EXPECT_EQ(channels[0].topic, "sensors/imu");
+  EXPECT_EQ(channels[0].metadata.at("writers"), "plant");
+  ASSERT_EQ(messages.size(), 50u);
+  EXPECT_EQ(messages[49].sequence, 49u);
+  EXPECT_EQ(messages[49].log_time, 490u);
+  EXPECT_EQ(messages[49].publish_time, 491u);
+  EXPECT_EQ(messages[49].data, std::string("\0\1\0\0\x31", 5));
+  EXPECT_EQ(attachment, "metrics.json={}");
+  EXPECT_EQ(mode, "lockstep");
+
+  // A copy cut short is refused, naming the cause.
+  std::ifstream in(path, std::ios::binary);
+  const std::string whole(std::istreambuf_iterator<char>(in), {});
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  try {
+    read_mcap(path, {});
+    FAIL() << "a cut file was read";
+  } catch (const ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
