@@ -229,9 +229,7 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
     r.problems.push_back(db + ": no recording (give a run directory written by swiftlet launch); nothing written");
     return r;
   }
-  if (const std::string damage = damage_of(db); !damage.empty()) {
-    r.problems.push_back(db + ": the file is damaged (SQLite: " + damage + "); exporting what can be read");
-  }
+  const std::string damage = damage_of(db);
   std::unique_ptr<recorder::Recording> rec;
   std::map<std::string, std::string> topic_types;
   std::string salvage;  // a copy of a cut-short recording, removed at the end
@@ -245,6 +243,7 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
   try {
     rec = std::make_unique<recorder::Recording>(db, recorder::Recording::Mode::ReadOnly);
     topic_types = rec->topics();
+    if (!damage.empty()) r.problems.push_back(db + ": the file is damaged (SQLite: " + damage + "); exporting what can be read");
   } catch (const std::exception& e) {
     std::string note;
     salvage = truncated_copy(db, note);
@@ -254,7 +253,8 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
       topic_types = rec->topics();
       r.problems.push_back(note);
     } catch (const std::exception&) {
-      r.problems.push_back(std::string(e.what()) + "; nothing written");
+      r.problems.push_back(std::string(e.what()) + (damage.empty() ? "" : " (SQLite's check: " + damage + ")") +
+                           "; not a readable recording, nothing written");
       return r;
     }
   }
