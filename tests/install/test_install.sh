@@ -192,5 +192,30 @@ check "small /dev/shm: says how much it has and how to grow it" has "/dev/shm ha
 check "small /dev/shm: names Docker's option" has "--shm-size=2g" "$out"
 check "small /dev/shm: stops before the build" lacks "building" "$out"
 
+# 9. node without npm (Debian 12 packages npm apart from nodejs): Debian's npm is installed.
+prepare node_without_npm "$n"
+printf '#!/usr/bin/env bash\necho "node $*" >>"$STATE/calls.txt"\n' >"$case_dir/bin/node"
+chmod +x "$case_dir/bin/node"
+run_script
+check "node without npm: status 0" test "$rc" -eq 0
+check "node without npm: says why" has "node came without npm" "$out"
+check "node without npm: apt-get installs npm" has "apt-get install -y -q --no-install-recommends npm" "$calls"
+
+# 10. node with its own npm (NodeSource's nodejs): no apt-get; npm ci in tests/mcap, whose failure
+#    (the stand-in fails, so the real tree is not touched) is a warning, not an error.
+prepare node_with_npm "$n"
+printf '#!/usr/bin/env bash\necho "node $*" >>"$STATE/calls.txt"\n' >"$case_dir/bin/node"
+printf '#!/usr/bin/env bash\necho "npm $*" >>"$STATE/calls.txt"\nexit 1\n' >"$case_dir/bin/npm"
+chmod +x "$case_dir/bin/node" "$case_dir/bin/npm"
+run_script
+check "node with npm: status 0" test "$rc" -eq 0
+check "node with npm: apt-get is not called" lacks "apt-get" "$calls"
+check "node with npm: the Node packages are installed or npm ci is tried" has "tests/mcap" "$out"
+
+# 11. No node at all: the mcap tests will be skipped, and nothing fails.
+prepare no_node "$n"; run_script
+check "no node: status 0" test "$rc" -eq 0
+check "no node: says the mcap tests will be skipped" has "mcap.* tests" "$out"
+
 echo "install: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
