@@ -150,7 +150,7 @@ set_tests_properties(scenario.failsafe-setpoints PROPERTIES RUN_SERIAL TRUE)  # 
 
 # Issue 14's acceptance check: the six Table III primitives with every controller and seeds 1 to
 # 10 have a time of arrival, overshoot and velocity error on their last leg; every reached
-# waypoint of the rectangle has one (domains 77-79, 94). Composed lockstep, no plots: about
+# waypoint of the rectangle has one (domains 77-79, 20). Composed lockstep, no plots: about
 # 2 s a flight, one test per controller so that ctest -j runs them side by side.
 add_executable(test_arrival_coverage test_arrival_coverage.cpp)
 target_link_libraries(test_arrival_coverage PRIVATE swiftlet_common nlohmann_json::nlohmann_json GTest::gtest

@@ -4,7 +4,7 @@
 // arrival. The flights run composed (one process, --compose) and without plots (--no-report),
 // one after another: composed lockstep flies what the processes fly
 // (scenario.compose.matches_processes), about twice as fast. One test per controller (domains
-// 77-79) and one for the rectangle (94), so that ctest -j spreads them.
+// 77-79) and one for the rectangle (20), so that ctest -j spreads them.
 #include "common/process.hpp"
 
 #include <gtest/gtest.h>
@@ -82,7 +82,7 @@ TEST(ArrivalCoverage, Rectangle) {
   for (const char* controller : {"bangbang", "pid"}) {
     const std::string name = std::string("rectangle-") + controller + "-7";
     std::string log;
-    const nlohmann::json m = fly("rectangle", controller, 7, "94", out_root() / name, &log);
+    const nlohmann::json m = fly("rectangle", controller, 7, "20", out_root() / name, &log);
     ASSERT_TRUE(m.is_object()) << name << ": no metrics.json\n" << log;
     ASSERT_EQ(m["outcome"], "completed") << name << "\n" << log;
     // Take-off and four corners in each of three laps; the run completed, so every one was reached.

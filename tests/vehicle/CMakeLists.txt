@@ -5,11 +5,11 @@ target_compile_definitions(test_vehicle PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_
 
 # Every shipped vehicle flies the forward primitive and the rectangle with every controller, in
 # lockstep and composed in one process (the cheapest deterministic run), named by --vehicle so
-# that every component is given the vehicle (domains 77-94). Then, per vehicle, the thesis's
+# that every component is given the vehicle (domains 1-18). Then, per vehicle, the thesis's
 # ordering: bang-bang arrives before PID on the primitive, and compensation cuts bang-bang's
 # overshoot on both. (Lap times are not ordered for every vehicle: the camera quad's bang-bang
 # laps the rectangle slower than PID, docs/vehicles.md.)
-set(domain 76)
+set(domain 0)
 foreach(vehicle bebop crazyflie camera-quad)
   foreach(scenario forward rectangle)
     set(runs_${vehicle}_${scenario})
@@ -38,8 +38,8 @@ foreach(vehicle bebop crazyflie camera-quad)
     FIXTURES_REQUIRED vehicle_${vehicle}_rectangle)
 endforeach()
 
-# Refusals of the launcher and a vehicle file a user writes (domain 95).
+# Refusals of the launcher and a vehicle file a user writes (domain 19).
 add_test(NAME vehicle.launch_refusals_and_user_vehicle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refusals.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
-    ${CMAKE_BINARY_DIR}/test-runs/vehicles/refusals 95)
+    ${CMAKE_BINARY_DIR}/test-runs/vehicles/refusals 19)
 set_tests_properties(vehicle.launch_refusals_and_user_vehicle PROPERTIES LABELS vehicle TIMEOUT 300)
