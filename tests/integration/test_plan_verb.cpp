@@ -165,10 +165,10 @@ TEST(PlanVerb, BadInputIsExitCode2AndSaysWhy) {
       {{"--vehicle", vehicle(), "--target", "1,2", "--vel", "nan,0"}, "--vel"},
       {{"--vehicle", vehicle(), "--target", "1,2", "--target-speed", "-1"}, "--target-speed"},
       {{"--vehicle", vehicle(), "--target", "1,2", "--solver", "newton"}, "--solver"},
-      {{"--vehicle", vehicle(), "--target", "1,2", "--max-tilt-deg", "89"}, "max_tilt_deg"},
+      {{"--vehicle", vehicle(), "--target", "1,2", "--max-tilt-deg", "89"}, "--max-tilt-deg in (0, 89)"},
       {{"--vehicle", vehicle()}, "--target"},
       {{"--vehicle", dir + "/missing.yaml", "--target", "1,2"}, "cannot open the vehicle file"},
-      {{"--vehicle", no_mass, "--target", "1,2"}, "missing key 'mass_kg'"},
+      {{"--vehicle", no_mass, "--target", "1,2"}, "key 'mass_kg' is missing"},
       {{"--vehicle", not_map, "--target", "1,2"}, "must be a map"},
   };
   int i = 0;
