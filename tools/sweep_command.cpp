@@ -7,6 +7,7 @@
 #include "tools/report/metrics.hpp"
 #include "tools/report/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -136,7 +137,7 @@ int run_sweep(const SweepOptions& o) {
         lo.vehicle = o.vehicle;
         lo.out_dir = out + "/run-" + std::to_string(run_index++);
         for (std::size_t k = 0; k < axes.size(); ++k) lo.set.push_back(axes[k].key + "=" + row.values[k]);
-        std::cerr << "sweep: " << lo.out_dir << ":";
+        std::cerr << "sweep: " << report::display_path(lo.out_dir) << ":";
         for (const auto& s : lo.set) std::cerr << " " << s;
         std::cerr << (controller.empty() ? "" : " controller " + controller) << " seed " << *lo.seed << "\n";
         const int rc = launch::run_launch(lo);
@@ -205,7 +206,14 @@ int run_sweep(const SweepOptions& o) {
   gp << "set terminal pngcairo size " << 480 * o.metrics.size() << ",400\nset output 'sweep.png'\n"
      << "set multiplot layout 1," << o.metrics.size() << "\nset grid\nset key top left\n";
   for (std::size_t i = 0; i < o.metrics.size(); ++i) {
-    gp << "set title '" << o.metrics[i] << "' noenhanced\nset xlabel '" << axes[0].key << "' noenhanced\nplot ";
+    gp << "set title '" << o.metrics[i] << "' noenhanced\nset xlabel '" << axes[0].key << "' noenhanced\n";
+    // gnuplot refuses to autoscale a plot without a point, which would lose every panel.
+    const bool any = std::any_of(rows.begin(), rows.end(), [i](const auto& r) { return r.counts[i] > 0; });
+    if (!any) {
+      gp << "set label 1 'no run has this metric' at graph 0.5,0.5 center\nplot [0:1] [0:1] NaN notitle\nunset label 1\n";
+      continue;
+    }
+    gp << "plot ";
     bool first = true;
     for (const auto& name : names) {
       const std::string file = "data/" + (name.empty() ? std::string("default") : name) + "_" + std::to_string(i) + ".dat";
@@ -223,7 +231,7 @@ int run_sweep(const SweepOptions& o) {
   std::ofstream(out + "/data/sweep.gp") << gp.str();
   const std::string err = report::run_gnuplot(report::ReportOptions{}, out, "data/sweep.gp", out + "/data/gnuplot.log");
   if (!err.empty()) std::cerr << "sweep: no plot: " << err << "\n";
-  std::cerr << "sweep: table " << out << "/sweep.md, plot " << out << "/sweep.png\n";
+  std::cerr << "sweep: table " << report::display_path(out + "/sweep.md") << ", plot " << report::display_path(out + "/sweep.png") << "\n";
   int completed = 0, total = 0;
   for (const auto& r : rows) {
     completed += r.completed;

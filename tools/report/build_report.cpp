@@ -1,5 +1,6 @@
 // Plots (drawn by gnuplot from generated scripts and data files) and the HTML page of a run.
 #include "tools/report/report.hpp"
+#include "tools/report/metrics.hpp"
 
 #include "common/eigen_msg.hpp"
 #include "components/recorder/recording.hpp"
@@ -440,7 +441,7 @@ std::string run_gnuplot(const ReportOptions& o, const std::string& dir, const st
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     return "gnuplot ('" + o.gnuplot + "') is not installed; install the Debian package gnuplot-nox";
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "gnuplot failed on " + script + " (see plots/data/gnuplot.log)";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return "gnuplot failed on " + script + " (see " + display_path(log) + ")";
   return "";
 }
 
