@@ -163,3 +163,10 @@ foreach(part PrimitivesBangbang PrimitivesBangbangComp PrimitivesPid Rectangle)
     COMMAND test_arrival_coverage --gtest_filter=ArrivalCoverage.${part})
   set_tests_properties(scenario.arrival_coverage.${part} PROPERTIES LABELS scenario TIMEOUT 600)
 endforeach()
+
+# sweep (2 values x 2 controllers: table, CSV, plot) and report DIR (metrics.json rebuilt from the
+# recording, byte-identical), through the command line on composed lockstep runs (domain 98).
+add_test(NAME integration.verbs.sweep_and_report
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verbs.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/verbs 98)
+set_tests_properties(integration.verbs.sweep_and_report PROPERTIES LABELS integration TIMEOUT 300)
