@@ -8,6 +8,8 @@ controller: bangbang
 timeout_s: 30
 settle_s: 1.0
 arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
+# udp for every process, since one is killed: why, in docs/architecture.md (Transports).
+transport: udp
 components:
   plant: {}
   mocap: {params: params/mocap.yaml}

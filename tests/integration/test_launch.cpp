@@ -26,13 +26,23 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 // Processes (other than `except`) started with "--domain <domain>" on their command line.
+// A /proc file of a process that ends while it is read fails the read (ESRCH), and libstdc++
+// throws from the stream buffer: such a process is gone, so its file reads as empty.
+std::string read_proc(const fs::path& p) {
+  try {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 std::vector<pid_t> processes_on_domain(int domain, pid_t except = -1) {
   std::vector<pid_t> out;
   for (const auto& entry : fs::directory_iterator("/proc")) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::ifstream f(entry.path() / "cmdline");
-    std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::string all = read_proc(entry.path() / "cmdline");
     std::vector<std::string> args;
     std::stringstream ss(all);
     for (std::string a; std::getline(ss, a, '\0');) args.push_back(a);
@@ -40,8 +50,7 @@ std::vector<pid_t> processes_on_domain(int domain, pid_t except = -1) {
       if (args[i] == "--domain" && args[i + 1] == std::to_string(domain)) {
         const pid_t pid = std::stoi(name);
         // A zombie is gone already; only its exit status is left to collect.
-        std::ifstream stat(entry.path() / "stat");
-        std::string s((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+        const std::string s = read_proc(entry.path() / "stat");
         const auto close = s.rfind(')');
         const bool zombie = close != std::string::npos && close + 2 < s.size() && s[close + 2] == 'Z';
         if (pid != except && !zombie) out.push_back(pid);
@@ -54,9 +63,8 @@ std::vector<pid_t> processes_on_domain(int domain, pid_t except = -1) {
 
 pid_t find_component(int domain, const std::string& executable) {
   for (pid_t pid : processes_on_domain(domain)) {
-    std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline");
-    std::string arg0;
-    std::getline(f, arg0, '\0');
+    const std::string cmdline = read_proc("/proc/" + std::to_string(pid) + "/cmdline");
+    const std::string arg0 = cmdline.substr(0, cmdline.find('\0'));
     if (fs::path(arg0).filename() == executable) return pid;
   }
   return -1;
@@ -130,7 +138,8 @@ TEST(Launch, CtrlCStopsEveryProcessAndSaysSo) {
 
 std::set<std::string> sockets_of(pid_t pid) {
   std::set<std::string> out;
-  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd")) {
+  std::error_code dir_ec;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", dir_ec)) {
     std::error_code ec;
     const std::string target = fs::read_symlink(fd.path(), ec).string();
     if (!ec && target.rfind("socket:", 0) == 0) out.insert(target);
