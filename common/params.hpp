@@ -354,18 +354,22 @@ void apply_yaml(P& p, const YAML::Node& root, const std::string& source) {
   p = candidate;
 }
 
-/// Loads a YAML file into p (see apply_yaml).
-template <class P>
-void load_file(P& p, const std::string& path) {
-  YAML::Node root;
+/// Parses a YAML file; what names the kind of file in the error ("parameter" -> "cannot open the
+/// parameter file"). Throws ParamError naming the path.
+inline YAML::Node load_yaml_file(const std::string& path, const std::string& what) {
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw ParamError(path + ": cannot open the parameter file");
+    throw ParamError(path + ": cannot open the " + what + " file");
   } catch (const YAML::Exception& e) {
     throw ParamError(path + ": not valid YAML: " + e.what());
   }
-  apply_yaml(p, root, path);
+}
+
+/// Loads a YAML file into p (see apply_yaml).
+template <class P>
+void load_file(P& p, const std::string& path) {
+  apply_yaml(p, load_yaml_file(path, "parameter"), path);
 }
 
 /// Builds the YAML map for one dotted key and a value written in YAML ("0.5", "[1, 2, 3]", "pid").

@@ -84,14 +84,7 @@ double StepSequence::z_ref(double t_s) const {
 }
 
 StepSequence load_sequence(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw params::ParamError(path + ": cannot open the sequence file");
-  } catch (const YAML::Exception& e) {
-    throw params::ParamError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = params::load_yaml_file(path, "sequence");
   if (!root.IsMap()) throw params::ParamError(path + ": the document must be a map with keys altitude_m, takeoff_s, steps");
   reject_unknown(root, {"altitude_m", "takeoff_s", "hold_position", "steps"}, path);
   StepSequence seq;

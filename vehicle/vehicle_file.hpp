@@ -38,14 +38,7 @@ struct KeyLister {
 /// naming the file, the key and what is allowed, for a missing, unknown or out-of-range key and
 /// for a vehicle that cannot fly (VehicleParams::validate).
 inline VehicleParams load_vehicle_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw params::ParamError(path + ": cannot open the vehicle file");
-  } catch (const YAML::Exception& e) {
-    throw params::ParamError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = params::load_yaml_file(path, "vehicle");
   VehicleParams v;
   {
     // Unknown keys first: a misspelt key is also a missing one, and its own name is the better hint.

@@ -40,14 +40,7 @@ void only_keys(const YAML::Node& n, std::initializer_list<const char*> keys, con
 }  // namespace
 
 Flightplan load_flightplan(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ParamError(path + ": cannot open the flightplan file");
-  } catch (const YAML::Exception& e) {
-    throw ParamError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = params::load_yaml_file(path, "flightplan");
   if (!root.IsMap()) throw ParamError(path + ": a flightplan is a map with keys id, laps, waypoints");
   only_keys(root, {"id", "laps", "loop_start", "waypoints"}, path);
   Flightplan plan;

@@ -81,14 +81,7 @@ const ComponentSpec* Scenario::find(const std::string& component) const {
 }
 
 Scenario load_scenario(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ParamError(path + ": cannot open the scenario file");
-  } catch (const YAML::Exception& e) {
-    throw ParamError(path + ": not valid YAML: " + e.what());
-  }
+  const YAML::Node root = params::load_yaml_file(path, "scenario");
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
              "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record"},
