@@ -25,12 +25,12 @@ target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission sw
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
-# In-process closed loop (plant + INDI + guidance, no DDS) and the transition-loss fit.
-add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp)
-target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_params
+# In-process closed loop (plant + INDI + guidance, no DDS), the transition-loss fit and the PID tuning.
+add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp pid_tuning.cpp)
+target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_mission swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
-add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp
+add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp
   report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim

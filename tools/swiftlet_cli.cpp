@@ -6,6 +6,7 @@
 #include "tools/import_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
+#include "tools/tune_pid_command.hpp"
 #include "tools/param_command.hpp"
 #include "tools/plan_command.hpp"
 #include "tools/sweep_command.hpp"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_plan_command(app);
   swiftlet::launch::add_launch_command(app);
   swiftlet::tools::add_fit_transition_command(app);
+  swiftlet::tools::add_tune_pid_command(app);
   swiftlet::tools::add_report_command(app);
   swiftlet::tools::add_export_command(app);
   swiftlet::tools::add_import_command(app);

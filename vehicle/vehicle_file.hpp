@@ -64,13 +64,21 @@ inline VehicleParams load_vehicle_file(const std::string& path) {
   return v;
 }
 
-/// Where the transition-loss fit of a vehicle lives: beside it, "<stem>.transition.yaml"
-/// (vehicles/bebop.yaml -> vehicles/bebop.transition.yaml).
-inline std::string transition_fit_path(const std::string& vehicle_path) {
+/// A file that belongs to a vehicle lives beside it: "<stem><suffix>"
+/// (vehicles/bebop.yaml, ".transition.yaml" -> vehicles/bebop.transition.yaml).
+inline std::string beside_vehicle(const std::string& vehicle_path, const std::string& suffix) {
   const std::string ext = ".yaml";
   const bool has_ext = vehicle_path.size() > ext.size() && vehicle_path.compare(vehicle_path.size() - ext.size(), ext.size(), ext) == 0;
-  return (has_ext ? vehicle_path.substr(0, vehicle_path.size() - ext.size()) : vehicle_path) + ".transition.yaml";
+  return (has_ext ? vehicle_path.substr(0, vehicle_path.size() - ext.size()) : vehicle_path) + suffix;
 }
+
+/// bangbang-comp's transition-loss fit of a vehicle (`swiftlet fit-transition --store`).
+inline std::string transition_fit_path(const std::string& vehicle_path) {
+  return beside_vehicle(vehicle_path, ".transition.yaml");
+}
+
+/// The PID baseline's gains for a vehicle (`swiftlet tune-pid --store`).
+inline std::string pid_tuning_path(const std::string& vehicle_path) { return beside_vehicle(vehicle_path, ".pid.yaml"); }
 
 /// One line for a component's start-up log: which file, and the facts a reader checks first.
 inline std::string summary(const std::string& path, const VehicleParams& v) {

@@ -54,11 +54,32 @@ msg::GuidanceMode to_msg(Mode m) {
 // The parameters with the guidance model built from the vehicle file (and the deliberate model
 // error of guidance.model), and bangbang-comp's transition fit: explicit guidance.compensation
 // keys, else the fit of that vehicle. Without either, bangbang-comp is refused.
-bool predicts_no_loss(const TransitionCompensationParams& c) {
+template <class P>
+bool at_defaults(const P& p) {
   YAML::Emitter given, none;
-  given << params::dump(c);
-  none << params::dump(TransitionCompensationParams{});
+  given << params::dump(p);
+  none << params::dump(P{});
   return std::string(given.c_str()) == none.c_str();
+}
+
+bool predicts_no_loss(const TransitionCompensationParams& c) { return at_defaults(c); }
+
+// The PID gains: explicit guidance.pid keys, else the vehicle's tuning (`swiftlet tune-pid`),
+// else the defaults, which were tuned on the Bebop and overshoot on vehicles with less drag.
+void apply_pid_tuning(GuidanceNodeParams& p, const std::string& vehicle_path, ComponentContext& ctx) {
+  const std::string file = p.pid_file.empty() ? vehicle::pid_tuning_path(vehicle_path) : resolve_deploy_path(p.pid_file);
+  if (!at_defaults(p.guidance.pid)) {
+    ctx.log->info("pid: gains from guidance.pid keys");
+  } else if (std::ifstream(file).good()) {
+    params::load_file(p.guidance.pid, file);
+    ctx.log->info("pid: gains of this vehicle from {} (kp_pos_per_s {})", file, p.guidance.pid.kp_pos_per_s);
+  } else if (!p.pid_file.empty()) {
+    throw params::ParamError("key 'pid_file': " + file + " does not exist; allowed: a PID tuning file, e.g. made by "
+                             "swiftlet tune-pid --vehicle " + p.vehicle_file + " -o FILE");
+  } else {
+    ctx.log->warn("pid: no tuning for this vehicle ({}): default gains, which may overshoot it; make them with "
+                  "swiftlet tune-pid --vehicle {} --store", file, p.vehicle_file);
+  }
 }
 
 GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
@@ -70,6 +91,8 @@ GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
   ctx.log->info("{}; guidance model mass {} kg (mass_scale {}), drag {} kg/s (drag_scale {}), max tilt {} deg",
                 vehicle::summary(p.vehicle_file, v), p.guidance.vehicle.mass_kg, p.guidance.model.mass_scale,
                 p.guidance.vehicle.drag_coefficient_kgps, p.guidance.model.drag_scale, p.guidance.vehicle.max_tilt_deg);
+
+  apply_pid_tuning(p, vehicle_path, ctx);
 
   const bool explicit_fit = !predicts_no_loss(p.guidance.compensation);
   const std::string fit = p.transition_file.empty() ? vehicle::transition_fit_path(vehicle_path)

@@ -26,6 +26,7 @@ struct GuidanceNodeParams {
   std::string flightplan_file;            // flightplan flown from the start; empty: wait for mission/flightplan
   std::string vehicle_file = vehicle::kDefaultVehicleFile;  // the vehicle guidance models
   std::string transition_file;            // bangbang-comp's fit; empty: the vehicle's, <vehicle stem>.transition.yaml beside it
+  std::string pid_file;                   // PID gains; empty: the vehicle's, <vehicle stem>.pid.yaml beside it
   double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
   int vehicle_id = 0;                     // AttitudeSetpoint.vehicle_id: the vehicle the setpoints are for
   int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
@@ -44,6 +45,8 @@ struct GuidanceNodeParams {
     v.text("vehicle_file", vehicle_file, "vehicle file the prediction, altitude feedforward and limits are built from");
     v.text("transition_file", transition_file,
            "transition-loss fit for bangbang-comp; empty: <vehicle file stem>.transition.yaml beside the vehicle file");
+    v.text("pid_file", pid_file,
+           "PID gains (guidance.pid keys) for this vehicle; empty: <vehicle file stem>.pid.yaml beside the vehicle file");
     v.number("state_timeout_s", state_timeout_s, 0.005, 5.0, "s, no setpoint is published from an older estimate");
     v.number("vehicle_id", vehicle_id, 0, 1 << 30, "vehicle the setpoints are for (AttitudeSetpoint.vehicle_id)");
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,

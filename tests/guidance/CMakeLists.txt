@@ -5,7 +5,7 @@ target_compile_definitions(test_guidance PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET
 
 # Closed loop on the real plant, IMU and INDI (tools/sim_flight.hpp) and the transition-loss fit.
 swiftlet_gtest(test_guidance_closed_loop
-  SOURCES test_closed_loop.cpp test_transition_fit.cpp
+  SOURCES test_closed_loop.cpp test_transition_fit.cpp test_pid_tuning.cpp
   LIBS swiftlet_sim_flight)
 target_compile_definitions(test_guidance_closed_loop PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_DEPLOY_DIR}")
 
