@@ -14,4 +14,8 @@ target_link_libraries(swiftlet_guidance PUBLIC swiftlet_vehicle Eigen3::Eigen sw
 add_library(swiftlet_mission STATIC mission.cpp flightplan_file.cpp)
 target_link_libraries(swiftlet_mission PUBLIC swiftlet_params Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance swiftlet_mission)
+# The node's decisions around the controller (components/guidance/supervisor.hpp): no DDS.
+add_library(swiftlet_guidance_supervisor STATIC supervisor.cpp)
+target_link_libraries(swiftlet_guidance_supervisor PUBLIC swiftlet_guidance swiftlet_mission PRIVATE swiftlet_warnings)
+
+swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance_supervisor)

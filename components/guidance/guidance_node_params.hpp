@@ -1,23 +1,11 @@
 #pragma once
 #include "components/guidance/mission.hpp"
 #include "components/guidance/params.hpp"
+#include "components/guidance/supervisor.hpp"
 
 #include <string>
 
 namespace swiftlet::guidance {
-
-/// What guidance does while the estimate is not trusted (a mocap outage): hold the position of
-/// the estimate, then land; resume the flightplan if trust returns before the landing.
-struct UntrustedParams {
-  double land_after_s = 2.0;   // s of holding before landing
-  double land_rate_mps = 0.5;  // m/s, drag-limited descent speed of the open-loop landing
-
-  template <class V>
-  void visit(V& v) {
-    v.number("land_after_s", land_after_s, 0.0, 600.0, "s of position hold on an untrusted estimate before landing");
-    v.number("land_rate_mps", land_rate_mps, 0.05, 5.0, "m/s, landing descent speed");
-  }
-};
 
 /// Parameters of the guidance process: the controllers' plus how the node feeds them.
 struct GuidanceNodeParams {

@@ -13,3 +13,8 @@ target_compile_definitions(test_guidance_closed_loop PRIVATE SWIFTLET_DEPLOY_DIR
 swiftlet_gtest(test_guidance_oracle
   SOURCES test_switching_oracle.cpp
   LIBS swiftlet_guidance)
+
+# The node's supervision and the mission's waypoint logic as units (no DDS, exact answers).
+swiftlet_gtest(test_guidance_supervisor
+  SOURCES test_supervisor.cpp test_mission.cpp
+  LIBS swiftlet_guidance_supervisor)
