@@ -18,6 +18,9 @@ target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nl
 # Scenarios and the launcher.
 add_library(swiftlet_launch STATIC
   launch/scenario.cpp
+  launch/run_plan.cpp
+  launch/run_supervisor.cpp
+  launch/run_directory.cpp
   launch/launcher.cpp
   launch/hosted_component.cpp
   launch/launch_command.cpp)

@@ -1,4 +1,5 @@
 #include "tools/launch/scenario.hpp"
+#include "tools/launch/run_plan.hpp"
 
 #include "common/dds_node.hpp"
 #include "common/params.hpp"
@@ -125,8 +126,7 @@ Scenario load_scenario(const std::string& path) {
     const std::string where = path + ": components." + c.name;
     const YAML::Node n = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
     only_keys(n, {"executable", "params", "set", "start", "restart", "transport"}, where);
-    c.executable = choice(n, "executable", where, {"plant", "mocap", "estimator", "guidance", "attitude", "recorder"},
-                          c.name);
+    c.executable = choice(n, "executable", where, executable_names(), c.name);
     c.params = get<std::string>(n, "params", where, "a file path", "");
     c.set = overrides(n, where);
     c.start = get<bool>(n, "start", where, "true or false", true);
@@ -135,7 +135,8 @@ Scenario load_scenario(const std::string& path) {
     names.insert(c.name);
     s.components.push_back(c);
   }
-  if (std::count_if(s.components.begin(), s.components.end(), [](const auto& c) { return c.executable == "plant"; }) != 1) {
+  if (std::count_if(s.components.begin(), s.components.end(),
+                    [](const auto& c) { return role_of(c.executable)->clock_master; }) != 1) {
     throw ParamError(path + ": components: exactly one component must be the plant (executable: plant)");
   }
   // A fixed DDS participant id each at start, the launcher's 0 and the recorder's among them.

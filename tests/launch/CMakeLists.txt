@@ -1,0 +1,4 @@
+# The launcher's run plan and run directory writer as units: nothing is started.
+swiftlet_gtest(test_run_plan
+  SOURCES test_run_plan.cpp
+  LIBS swiftlet_launch)

@@ -1,0 +1,181 @@
+// The launcher's run plan (tools/launch/run_plan.hpp) without starting anything: each
+// component's command line, environment and start order from a shipped scenario and the launch
+// options, the refusals before a run, and model.yaml from the run directory writer.
+
+#include "tools/launch/run_plan.hpp"
+
+#include "common/params.hpp"
+#include "common/paths.hpp"
+#include "tools/launch/run_directory.hpp"
+#include "tools/self_path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace swiftlet::launch {
+namespace {
+
+using Args = std::vector<std::string>;
+
+RunPlan plan_of(const std::string& scenario, LaunchOptions o = {}) {
+  return make_run_plan(load_scenario(resolve_deploy_path("scenarios/" + scenario + ".yaml")), o, 131, "/tmp/rooms-plan");
+}
+
+std::vector<std::string> names(const RunPlan& p) {
+  std::vector<std::string> n;
+  for (const auto& c : p.components) n.push_back(c.spec.name);
+  return n;
+}
+
+// The options after the executable's path and the common ones (--name, --domain, --log-dir).
+Args options_of(const PlannedComponent& c) { return Args(c.argv.begin() + 7, c.argv.end()); }
+
+std::string deploy(const std::string& path) { return resolve_deploy_path(path); }
+
+TEST(RunPlan, LockstepCommandLines) {
+  const RunPlan p = plan_of("forward-sideways");
+  EXPECT_TRUE(p.lockstep);
+  EXPECT_EQ(names(p), (Args{"plant", "mocap", "estimator", "guidance", "attitude", "recorder"}));
+  const PlannedComponent& plant = *p.find("plant");
+  EXPECT_EQ(Args(plant.argv.begin(), plant.argv.begin() + 7),
+            (Args{tools::sibling_executable("swiftlet_plant"), "--name", "plant", "--domain", "131", "--log-dir",
+                  "/tmp/rooms-plan/logs"}));
+  const std::string vehicle = "vehicle_file=" + deploy("vehicles/bebop.yaml");
+  // The plant is the clock master of six followers: the other five components and the launcher.
+  EXPECT_EQ(options_of(plant), (Args{"--set", vehicle, "--set", "imu.seed=1", "--lockstep-master", "6",
+                                     "--lockstep-timeout", "10.000000"}));
+  EXPECT_EQ(options_of(*p.find("mocap")), (Args{"--params", deploy("params/mocap.yaml"), "--set", "mocap.seed=1",
+                                                "--lockstep", "--lockstep-timeout", "10.000000"}));
+  EXPECT_EQ(options_of(*p.find("guidance")),
+            (Args{"--params", deploy("params/guidance_indoor.yaml"), "--set", vehicle, "--set",
+                  "guidance.controller=bangbang", "--lockstep", "--lockstep-timeout", "10.000000"}));
+  EXPECT_EQ(options_of(*p.find("recorder")),
+            (Args{"--set", "file=/tmp/rooms-plan/recording.sqlite", "--set",
+                  "health_of=launcher,plant,mocap,estimator,guidance,attitude,recorder", "--lockstep",
+                  "--lockstep-timeout", "10.000000"}));
+  for (const auto& c : p.components) {
+    EXPECT_EQ(c.env, (std::map<std::string, std::string>{{"SWIFTLET_TRANSPORT", "shm"}})) << c.spec.name;
+  }
+  EXPECT_FALSE(p.observe_acks);
+}
+
+TEST(RunPlan, OptionsOverrideTheScenario) {
+  LaunchOptions o;
+  o.mode = "realtime";
+  o.seed = 42;
+  o.controller = "pid";
+  o.set = {"guidance.rate_hz=256", "mocap.mocap.rate_hz=60"};
+  const RunPlan p = plan_of("forward-sideways", o);
+  EXPECT_FALSE(p.lockstep);
+  EXPECT_EQ(p.scenario.controller, "pid");
+  EXPECT_EQ(options_of(*p.find("mocap")),
+            (Args{"--params", deploy("params/mocap.yaml"), "--set", "mocap.seed=42", "--set", "mocap.rate_hz=60"}));
+  // --set comes after what the launcher sets, so it wins.
+  const Args g = options_of(*p.find("guidance"));
+  EXPECT_EQ(Args(g.end() - 4, g.end()), (Args{"--set", "guidance.controller=pid", "--set", "rate_hz=256"}));
+  EXPECT_EQ(p.configured(p.find("guidance")->spec, "rate_hz"), "256");
+}
+
+TEST(RunPlan, AStandbyKeepsItsOwnControllerUnlessTheOptionsSayOtherwise) {
+  const RunPlan p = plan_of("hot-standby");
+  EXPECT_EQ(names(p), (Args{"plant", "mocap", "estimator", "guidance", "pid", "attitude", "recorder"}));
+  EXPECT_FALSE(p.find("pid")->spec.start);  // started by a fault or `swiftlet ctl` only
+  const Args standby = options_of(*p.find("pid"));
+  EXPECT_EQ(std::count(standby.begin(), standby.end(), "guidance.controller=pid"), 1);
+  EXPECT_EQ(std::count(standby.begin(), standby.end(), "guidance.controller=bangbang"), 0);
+  LaunchOptions o;
+  o.controller = "bangbang";
+  const Args forced = options_of(*plan_of("hot-standby", o).find("pid"));
+  EXPECT_EQ(std::count(forced.begin(), forced.end(), "guidance.controller=bangbang"), 1);
+}
+
+TEST(RunPlan, RealTimeChainPrioritiesAndCpus) {
+  LaunchOptions o;
+  o.mode = "realtime";
+  o.rt_priority = 10;
+  o.rt_chain = true;
+  o.cpus = "1";
+  const RunPlan p = plan_of("forward-sideways", o);
+  const std::pair<const char*, const char*> expected[] = {
+      {"plant", "10"}, {"mocap", "10"}, {"estimator", "11"}, {"guidance", "12"}, {"attitude", "13"}};
+  for (const auto& [name, priority] : expected) {
+    const Args a = options_of(*p.find(name));
+    EXPECT_EQ(Args(a.end() - 4, a.end()), (Args{"--rt-priority", priority, "--cpus", "1"})) << name;
+  }
+  const Args rec = options_of(*p.find("recorder"));  // default scheduler, any CPU
+  EXPECT_EQ(std::find(rec.begin(), rec.end(), "--rt-priority"), rec.end());
+  EXPECT_EQ(std::find(rec.begin(), rec.end(), "--cpus"), rec.end());
+}
+
+TEST(RunPlan, KillFaultsWatchAcksAndRunOnUdp) {
+  const RunPlan p = plan_of("failover");
+  EXPECT_TRUE(p.observe_acks);
+  for (const auto& c : p.components) EXPECT_EQ(c.env.at("SWIFTLET_TRANSPORT"), "udp") << c.spec.name;
+}
+
+TEST(RunPlan, ComposedComponentsHaveNoEnvironment) {
+  LaunchOptions o;
+  o.compose = true;
+  for (const auto& c : plan_of("forward-sideways", o).components) EXPECT_TRUE(c.env.empty()) << c.spec.name;
+}
+
+std::string refusal(const std::string& scenario, const LaunchOptions& o) {
+  try {
+    plan_of(scenario, o);
+  } catch (const params::ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunPlan, RefusesRunsThatMustNotStart) {
+  LaunchOptions o;
+  o.set = {"guidance"};
+  EXPECT_EQ(refusal("forward-sideways", o), "--set 'guidance' is not of the form component.key=value");
+  o.set = {"autopilot.rate_hz=5"};
+  EXPECT_EQ(refusal("forward-sideways", o), "--set 'autopilot.rate_hz=5': the scenario has no component 'autopilot'");
+  o = {};
+  o.set = {"guidance.vehicle_file=vehicles/crazyflie.yaml"};
+  EXPECT_NE(refusal("forward-sideways", o).find("component 'guidance' is given vehicle_file vehicles/crazyflie.yaml (in --set)"),
+            std::string::npos);
+  o = {};
+  o.rt_chain = true;
+  o.rt_priority = 97;
+  EXPECT_EQ(refusal("forward-sideways", o),
+            "--rt-chain needs --rt-priority N with N in [1, 96] (attitude runs at N+3); got 97");
+  o = {};
+  o.compose = true;
+  o.mode = "realtime";
+  EXPECT_EQ(refusal("forward-sideways", o), "--compose runs lockstep only; a real-time run needs processes (drop --compose)");
+  o.mode = "";
+  EXPECT_NE(refusal("failover", o).find("a kill fault on 'guidance' needs a process to kill"), std::string::npos);
+}
+
+TEST(RunPlan, ExecutableRolesAreTheOnlyList) {
+  for (const char* e : {"plant", "mocap", "estimator", "guidance", "attitude", "recorder"}) {
+    ASSERT_NE(role_of(e), nullptr) << e;
+  }
+  EXPECT_EQ(role_of("autopilot"), nullptr);
+  EXPECT_TRUE(role_of("plant")->clock_master);
+  EXPECT_FALSE(role_of("plant")->by_hand);
+  EXPECT_FALSE(role_of("recorder")->by_hand);
+  EXPECT_FALSE(role_of("recorder")->real_time_scheduled);
+  EXPECT_EQ(role_of("attitude")->pipeline_stage, kLastPipelineStage);
+}
+
+TEST(RunDirectory, ModelRecordSaysWhatEachComponentBelieves) {
+  LaunchOptions o;
+  o.set = {"guidance.guidance.model.mass_scale=1.2", "attitude.indi.max_tilt_deg=25"};
+  const std::string m = model_record(plan_of("forward-sideways", o));
+  // The estimator's parameter file says 1.0; attitude's scale is not given anywhere: 1.
+  EXPECT_NE(m.find("estimator:\n    model.mass_scale: 1.0\n    model.drag_scale: 1.0\n"), std::string::npos) << m;
+  EXPECT_NE(m.find("attitude:\n    indi.effectiveness_scale: 1\n"), std::string::npos) << m;
+  EXPECT_NE(m.find("guidance.model.mass_scale: 1.2\n"), std::string::npos) << m;
+  EXPECT_NE(m.find("indi.max_tilt_deg: 25\n"), std::string::npos) << m;
+  EXPECT_EQ(m.find("plant:"), std::string::npos) << m;
+  EXPECT_EQ(m.find("mocap:"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace swiftlet::launch
