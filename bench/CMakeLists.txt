@@ -6,7 +6,7 @@ function(swiftlet_benchmark name)
     swiftlet_root_include)
 endfunction()
 swiftlet_benchmark(bench_guidance SOURCES bench_guidance.cpp LIBS swiftlet_guidance)
-swiftlet_benchmark(bench_plant_indi SOURCES bench_plant_indi.cpp LIBS swiftlet_sim swiftlet_attitude)
+swiftlet_benchmark(bench_plant_indi SOURCES bench_plant_indi.cpp LIBS swiftlet_sim_harness)
 swiftlet_benchmark(bench_estimator SOURCES bench_estimator.cpp LIBS swiftlet_estimator)
 
 # bench/run helpers (./swiftlet bench): per-call tail timing, one DDS hop between two processes,

@@ -1,7 +1,10 @@
-// One INDI update and one RK4 plant step, the two calls the 512 Hz loop and the plant make.
+// One INDI update and one RK4 plant step, the two calls the 512 Hz loop and the plant make, and
+// one control period of the simulation harness (IMU, INDI, four plant steps), what every
+// in-process flight costs per 1/512 s.
 
 #include "components/attitude/indi_controller.hpp"
 #include "sim/plant.hpp"
+#include "tools/sim_harness.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -45,5 +48,20 @@ void BM_PlantStepRk4(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PlantStepRk4);
+
+void BM_HarnessControlPeriod(benchmark::State& state) {
+  swiftlet::tools::HarnessConfig c;
+  c.p_start_WB = Eigen::Vector3d(0.0, 0.0, -1e6);  // far from the ground for the whole run
+  swiftlet::tools::SimHarness harness(c);
+  AttitudeSetpoint sp;
+  sp.thrust_N = c.vehicle.weight_N();
+  double roll = 0.1;
+  for (auto _ : state) {
+    roll = -roll;  // a step every period keeps INDI and the rotors moving
+    sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
+    benchmark::DoNotOptimize(harness.step([&](const swiftlet::tools::HarnessTick&) { return sp; }));
+  }
+}
+BENCHMARK(BM_HarnessControlPeriod);
 
 }  // namespace

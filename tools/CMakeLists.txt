@@ -28,9 +28,15 @@ target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission sw
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
-# In-process closed loop (plant + INDI + guidance, no DDS) and the transition-loss fit.
+# The in-process simulation harness (plant + IMU + INDI, with mocap and the estimator when asked
+# for; no DDS), shared by the tools, the tests and the benchmarks.
+add_library(swiftlet_sim_harness STATIC sim_harness.cpp)
+target_link_libraries(swiftlet_sim_harness PUBLIC swiftlet_sim swiftlet_attitude swiftlet_estimator swiftlet_mocap
+  swiftlet_root_include PRIVATE swiftlet_warnings)
+
+# Guidance flown in the harness, and the transition-loss fit.
 add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp)
-target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_params
+target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim_harness swiftlet_guidance swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp

@@ -29,40 +29,25 @@ SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double
 }
 
 SimFlight::SimFlight(const SimFlightConfig& config)
-    : config_(config),
-      plant_(config.vehicle),
-      imu_(config.imu),
-      indi_(config.indi, config.vehicle),
-      guidance_(guidance::make_controller(config.guidance)) {
-  sim::PlantState s;
-  s.p_WB = config.p_start_WB;
-  s.q_WB = euler_zyx(config.yaw_start_rad, 0.0, 0.0);
-  s.rotor_speed_radps.setConstant(config.vehicle.hover_rotor_speed_radps());
-  plant_.reset(s);
-  indi_.reset(s.rotor_speed_radps);
-}
+    : config_(config), harness_(config), guidance_(guidance::make_controller(config.guidance)) {}
 
 FlightSample SimFlight::step(const guidance::Target& target) {
-  const double dt = 1.0 / config_.control_rate_hz;
-  const sim::PlantState& x = plant_.state();
   FlightSample out;
   out.t_s = time_s();
-  out.p_WB = x.p_WB;
-  out.v_WB_W = x.v_WB_W;
-  const guidance::GuidanceState gs = guidance::GuidanceState::from_quaternion(x.p_WB, x.v_WB_W, x.q_WB);
-  out.roll_rad = gs.roll_rad;
-  out.pitch_rad = gs.pitch_rad;
-  out.yaw_rad = gs.yaw_rad;
-  out.command = guidance_->update(gs, target, out.t_s);
-
-  attitude::AttitudeSetpoint sp;
-  sp.q_sp_WB = euler_zyx(out.command.yaw_rad, out.command.pitch_rad, out.command.roll_rad);
-  sp.thrust_N = out.command.thrust_n;
-  const sim::ImuSample imu = imu_.sample(plant_, dt);
-  const attitude::IndiOutput cmd = indi_.update(sp, imu.w_WB_B, x.q_WB, dt);
-  const int n = std::max(config_.plant_substeps, 1);
-  for (int k = 0; k < n; ++k) plant_.step(dt / n, cmd.rotor_speed_cmd_radps);
-  ++ticks_;
+  harness_.step([&](const HarnessTick& tick) {
+    const sim::PlantState& x = tick.truth;
+    out.p_WB = x.p_WB;
+    out.v_WB_W = x.v_WB_W;
+    const guidance::GuidanceState gs = guidance::GuidanceState::from_quaternion(x.p_WB, x.v_WB_W, x.q_WB);
+    out.roll_rad = gs.roll_rad;
+    out.pitch_rad = gs.pitch_rad;
+    out.yaw_rad = gs.yaw_rad;
+    out.command = guidance_->update(gs, target, out.t_s);
+    attitude::AttitudeSetpoint sp;
+    sp.q_sp_WB = euler_zyx(out.command.yaw_rad, out.command.pitch_rad, out.command.roll_rad);
+    sp.thrust_N = out.command.thrust_n;
+    return sp;
+  });
   return out;
 }
 

@@ -1,8 +1,7 @@
 #pragma once
-// In-process closed loop on the real plant, IMU, INDI and guidance libraries, without DDS and
-// without an estimator: plant RK4 at 2048 Hz, IMU and INDI at 512 Hz, guidance at 512 Hz on the
-// TRUE state. The guidance closed-loop tests and `swiftlet fit-transition --generate` fly it.
-// It lives in tools/ so that the algorithm libraries stay free of the plant.
+// Guidance flown in the simulation harness (tools/sim_harness.hpp) without an estimator: plant
+// RK4 at 2048 Hz, IMU and INDI at 512 Hz, guidance at 512 Hz on the TRUE state. The guidance
+// closed-loop tests and `swiftlet fit-transition --generate` fly it.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -10,23 +9,15 @@
 #include <memory>
 #include <vector>
 
-#include "components/attitude/indi_controller.hpp"
 #include "components/guidance/controller.hpp"
 #include "components/guidance/params.hpp"
-#include "sim/imu.hpp"
-#include "sim/plant.hpp"
+#include "tools/sim_harness.hpp"
 
 namespace swiftlet::tools {
 
-struct SimFlightConfig {
-  sim::VehicleParams vehicle;         // the plant (deploy/vehicles/*.yaml)
-  sim::ImuParams imu;                 // IMU noise; its seed makes a run reproducible
-  attitude::IndiParams indi;          // the attitude loop (its model: from `vehicle`)
+/// The harness (guidance runs at its control rate) and the controller under test.
+struct SimFlightConfig : HarnessConfig {
   guidance::GuidanceParams guidance;  // the controller under test (guidance.controller)
-  double control_rate_hz = 512.0;     // Hz, IMU, INDI and guidance
-  int plant_substeps = 4;             // -, plant RK4 steps per control period (2048 Hz)
-  Eigen::Vector3d p_start_WB{0.0, 0.0, -1.0};  // m, NED: hover at 1 m altitude
-  double yaw_start_rad = 0.0;                  // rad
 };
 
 /// A consistent configuration for `vehicle`: guidance and INDI build their models from the plant's
@@ -59,17 +50,14 @@ class SimFlight {
   /// Steps toward `target` for duration_s (s) of simulated time.
   std::vector<FlightSample> fly(const guidance::Target& target, double duration_s);
 
-  double time_s() const { return static_cast<double>(ticks_) / config_.control_rate_hz; }
-  const sim::Plant& plant() const { return plant_; }
+  double time_s() const { return static_cast<double>(harness_.ticks()) / config_.control_rate_hz; }
+  const sim::Plant& plant() const { return harness_.plant(); }
   const SimFlightConfig& config() const { return config_; }
 
  private:
   SimFlightConfig config_;
-  sim::Plant plant_;
-  sim::Imu imu_;
-  attitude::IndiController indi_;
+  SimHarness harness_;
   std::unique_ptr<guidance::Controller> guidance_;
-  std::int64_t ticks_ = 0;
 };
 
 /// The thesis's Table III metrics of one leg from p_start_WB to target (a straight line in 3-D).

@@ -1,10 +1,8 @@
 #pragma once
-// In-process loop for the attitude tests: plant (RK4, 2048 Hz) <- INDI (512 Hz) <- noisy IMU.
-// Everything runs on simulated time; the attitude fed back is the true one.
+// The attitude tests' loop in the simulation harness (tools/sim_harness.hpp): plant (RK4,
+// 2048 Hz) <- INDI (512 Hz) <- noisy IMU, on simulated time; the attitude fed back is the true one.
 
-#include "components/attitude/indi_controller.hpp"
-#include "sim/imu.hpp"
-#include "sim/plant.hpp"
+#include "tools/sim_harness.hpp"
 
 #include <Eigen/Geometry>
 
@@ -46,13 +44,7 @@ class ClosedLoop {
  public:
   explicit ClosedLoop(const IndiParams& ip = IndiParams{}, const sim::VehicleParams& vp = sim::VehicleParams{},
                       std::uint64_t imu_seed = 42)
-      : vp_(vp), plant_(vp), imu_(imu_params(imu_seed)), ctrl_(ip, vp) {
-    sim::PlantState s;
-    s.p_WB = Eigen::Vector3d(0.0, 0.0, -20.0);
-    s.rotor_speed_radps.setConstant(vp.hover_rotor_speed_radps());
-    plant_.reset(s);
-    ctrl_.reset(s.rotor_speed_radps);
-  }
+      : harness_(config(ip, vp, imu_seed)) {}
 
   /// Flies setpoint(t) for duration_s of simulated time, t from 0 at the call.
   Trace run(double duration_s, const std::function<AttitudeSetpoint(double)>& setpoint) {
@@ -60,31 +52,32 @@ class ClosedLoop {
     const int n = static_cast<int>(std::lround(duration_s / kControlDt));
     for (int i = 0; i < n; ++i) {
       const double t = i * kControlDt;
-      const sim::ImuSample imu = imu_.sample(plant_, kControlDt);
-      const IndiOutput out = ctrl_.update(setpoint(t), imu.w_WB_B, plant_.state().q_WB, kControlDt);
-      for (int k = 0; k < kPlantSubsteps; ++k) plant_.step(kControlDt / kPlantSubsteps, out.rotor_speed_cmd_radps);
+      const IndiOutput out = harness_.step([&](const tools::HarnessTick&) { return setpoint(t); });
+      const sim::PlantState& x = harness_.plant().state();
       tr.t_s.push_back(t + kControlDt);
-      tr.rpy.push_back(euler_rpy(plant_.state().q_WB));
-      tr.q_WB.push_back(plant_.state().q_WB);
+      tr.rpy.push_back(euler_rpy(x.q_WB));
+      tr.q_WB.push_back(x.q_WB);
       tr.status.push_back(out.status);
     }
     return tr;
   }
 
-  sim::Plant& plant() { return plant_; }
-  IndiController& controller() { return ctrl_; }
-  const sim::VehicleParams& vehicle() const { return vp_; }
+  sim::Plant& plant() { return harness_.plant(); }
+  IndiController& controller() { return harness_.indi(); }
+  const sim::VehicleParams& vehicle() const { return harness_.config().vehicle; }
 
  private:
-  static sim::ImuParams imu_params(std::uint64_t seed) {
-    sim::ImuParams p;
-    p.seed = seed;
-    return p;
+  static tools::HarnessConfig config(const IndiParams& ip, const sim::VehicleParams& vp, std::uint64_t seed) {
+    tools::HarnessConfig c;
+    c.vehicle = vp;
+    c.imu.seed = seed;
+    c.indi = ip;
+    c.control_rate_hz = 1.0 / kControlDt;
+    c.plant_substeps = kPlantSubsteps;
+    c.p_start_WB = Eigen::Vector3d(0.0, 0.0, -20.0);
+    return c;
   }
-  sim::VehicleParams vp_;
-  sim::Plant plant_;
-  sim::Imu imu_;
-  IndiController ctrl_;
+  tools::SimHarness harness_;
 };
 
 struct StepMetrics {

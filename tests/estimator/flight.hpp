@@ -1,15 +1,12 @@
 #pragma once
-// In-process flight for the estimator tests, no DDS: plant (RK4, 2048 Hz) <- INDI (512 Hz) <-
-// a position PD on truth following a scripted profile (hover, a fast straight leg north, a
-// half-circle turn with the nose along the path, hover). The noisy IMU and the mocap model feed
-// the estimator, which flies nothing: its errors against truth are what is measured.
+// The estimator tests' flight in the simulation harness (tools/sim_harness.hpp), no DDS: plant
+// (RK4, 2048 Hz) <- INDI (512 Hz) <- a position PD on truth following a scripted profile (hover,
+// a fast straight leg north, a half-circle turn with the nose along the path, hover). The noisy
+// IMU and the mocap model feed the estimator, which flies nothing: its errors against truth are
+// what is measured.
 
-#include "components/attitude/indi_controller.hpp"
 #include "components/estimator/attitude_filter.hpp"
-#include "components/estimator/state_estimator.hpp"
-#include "components/mocap/mocap_source.hpp"
-#include "sim/imu.hpp"
-#include "sim/plant.hpp"
+#include "tools/sim_harness.hpp"
 
 #include <Eigen/Geometry>
 
@@ -98,64 +95,52 @@ inline Eigen::Quaterniond attitude_for(const Eigen::Vector3d& z_B_W, double yaw)
 
 inline FlightResult fly(const FlightConfig& cfg) {
   const sim::VehicleParams vp;
-  sim::Plant plant(vp);
-  sim::PlantState s0;
-  s0.p_WB = Eigen::Vector3d(0.0, 0.0, kAltitude_m);
-  s0.rotor_speed_radps.setConstant(vp.hover_rotor_speed_radps());
-  plant.reset(s0);
-  sim::Imu imu(cfg.imu);
-  attitude::IndiController indi{attitude::IndiParams{}, vp};
-  indi.reset(s0.rotor_speed_radps);
-  mocap::MocapSource mocap(cfg.mocap);
-  StateEstimator est(cfg.estimator, VehicleModel::of(vp));
+  tools::HarnessConfig hc;
+  hc.vehicle = vp;
+  hc.imu = cfg.imu;
+  hc.p_start_WB = Eigen::Vector3d(0.0, 0.0, kAltitude_m);
+  tools::SimHarness harness(hc);
+  harness.add_estimation(tools::EstimationConfig{cfg.mocap, cfg.estimator});
 
   const double kp = 6.0, kd = 4.0;  // 1/s^2, 1/s: position PD on truth
   FlightResult r;
   double se_p = 0.0, se_v = 0.0, se_tilt = 0.0, se_yaw = 0.0;
-  std::uint64_t n = 0, seq = 0;
+  std::uint64_t n = 0;
   const auto steps = static_cast<std::int64_t>(std::llround(cfg.duration_s / kImuDt_s));
   for (std::int64_t i = 0; i <= steps; ++i) {
-    const std::int64_t t_ns = i * kImuPeriod_ns;
-    const double t = double(t_ns) * 1e-9;
-    const sim::PlantState& x = plant.state();
-    const sim::ImuSample m = imu.sample(plant, kImuDt_s);
-    est.add_imu(ImuInput{t_ns, m.w_WB_B, m.f_B});
-    mocap.add_truth(mocap::TruthPose{t_ns, x.p_WB, x.q_WB});
-    for (const mocap::PoseSample& ps : mocap.release(t_ns)) {
-      ++r.mocap_delivered;
-      if (est.add_mocap(MocapInput{ps.stamp_ns, seq++, ps.p_WB, ps.q_WB, ps.tracked}) == MocapResult::Accepted) {
-        ++r.mocap_accepted;
+    harness.step([&](const tools::HarnessTick& tick) {
+      const double t = double(tick.index * kImuPeriod_ns) * 1e-9;
+      const sim::PlantState& x = tick.truth;
+      const Estimate e = harness.estimator().estimate();
+      if (cfg.observe) cfg.observe(t, e, x);
+      if (t >= cfg.measure_from_s && e.filter.position_initialized) {
+        const double ep = (e.filter.p_WB - x.p_WB).norm(), ev = (e.filter.v_WB_W - x.v_WB_W).norm();
+        const Eigen::Vector3d z_est = e.filter.q_WB * Eigen::Vector3d::UnitZ(), z_true = x.q_WB * Eigen::Vector3d::UnitZ();
+        const double et = std::acos(std::clamp(z_est.dot(z_true), -1.0, 1.0));
+        const double ey = wrap_pi(yaw_of(e.filter.q_WB) - yaw_of(x.q_WB));
+        se_p += ep * ep;
+        se_v += ev * ev;
+        se_tilt += et * et;
+        se_yaw += ey * ey;
+        r.pos_max_m = std::max(r.pos_max_m, ep);
+        r.vel_max_mps = std::max(r.vel_max_mps, ev);
+        r.max_speed_mps = std::max(r.max_speed_mps, x.v_WB_W.norm());
+        if (!e.position_trusted) r.untrusted_s += kImuDt_s;
+        ++n;
       }
-    }
-    const Estimate e = est.estimate();
-    if (cfg.observe) cfg.observe(t, e, x);
-    if (t >= cfg.measure_from_s && e.filter.position_initialized) {
-      const double ep = (e.filter.p_WB - x.p_WB).norm(), ev = (e.filter.v_WB_W - x.v_WB_W).norm();
-      const Eigen::Vector3d z_est = e.filter.q_WB * Eigen::Vector3d::UnitZ(), z_true = x.q_WB * Eigen::Vector3d::UnitZ();
-      const double et = std::acos(std::clamp(z_est.dot(z_true), -1.0, 1.0));
-      const double ey = wrap_pi(yaw_of(e.filter.q_WB) - yaw_of(x.q_WB));
-      se_p += ep * ep;
-      se_v += ev * ev;
-      se_tilt += et * et;
-      se_yaw += ey * ey;
-      r.pos_max_m = std::max(r.pos_max_m, ep);
-      r.vel_max_mps = std::max(r.vel_max_mps, ev);
-      r.max_speed_mps = std::max(r.max_speed_mps, x.v_WB_W.norm());
-      if (!e.position_trusted) r.untrusted_s += kImuDt_s;
-      ++n;
-    }
-
-    // Position PD on truth with the drag and gravity compensated: thrust vector and attitude.
-    const Reference ref = reference(t);
-    const Eigen::Vector3d a_cmd = ref.a + kp * (ref.p - x.p_WB) + kd * (ref.v - x.v_WB_W);
-    const Eigen::Vector3d thrust_W =
-        vp.mass_kg * (a_cmd - Eigen::Vector3d(0.0, 0.0, vp.gravity_mps2)) + vp.drag_coefficient_kgps * x.v_WB_W;
-    attitude::AttitudeSetpoint sp;
-    sp.thrust_N = thrust_W.norm();
-    sp.q_sp_WB = attitude_for(-thrust_W / sp.thrust_N, ref.yaw);
-    const attitude::IndiOutput out = indi.update(sp, m.w_WB_B, x.q_WB, kImuDt_s);
-    for (int k = 0; k < 4; ++k) plant.step(kImuDt_s / 4.0, out.rotor_speed_cmd_radps);
+      // Position PD on truth with the drag and gravity compensated: thrust vector and attitude.
+      const Reference ref = reference(t);
+      const Eigen::Vector3d a_cmd = ref.a + kp * (ref.p - x.p_WB) + kd * (ref.v - x.v_WB_W);
+      const Eigen::Vector3d thrust_W =
+          vp.mass_kg * (a_cmd - Eigen::Vector3d(0.0, 0.0, vp.gravity_mps2)) + vp.drag_coefficient_kgps * x.v_WB_W;
+      attitude::AttitudeSetpoint sp;
+      sp.thrust_N = thrust_W.norm();
+      sp.q_sp_WB = attitude_for(-thrust_W / sp.thrust_N, ref.yaw);
+      return sp;
+    });
   }
+  r.mocap_delivered = harness.mocap_delivered();
+  r.mocap_accepted = harness.mocap_accepted();
   const double nn = double(std::max<std::uint64_t>(n, 1));
   r.pos_rms_m = std::sqrt(se_p / nn);
   r.vel_rms_mps = std::sqrt(se_v / nn);
