@@ -168,13 +168,16 @@ TEST(RunDirectory, ModelRecordSaysWhatEachComponentBelieves) {
   LaunchOptions o;
   o.set = {"guidance.guidance.model.mass_scale=1.2", "attitude.indi.max_tilt_deg=25"};
   const std::string m = model_record(plan_of("forward-sideways", o));
-  // The estimator's parameter file says 1.0; attitude's scale is not given anywhere: 1.
-  EXPECT_NE(m.find("estimator:\n    model.mass_scale: 1.0\n    model.drag_scale: 1.0\n"), std::string::npos) << m;
-  EXPECT_NE(m.find("attitude:\n    indi.effectiveness_scale: 1\n"), std::string::npos) << m;
-  EXPECT_NE(m.find("guidance.model.mass_scale: 1.2\n"), std::string::npos) << m;
-  EXPECT_NE(m.find("indi.max_tilt_deg: 25\n"), std::string::npos) << m;
-  EXPECT_EQ(m.find("plant:"), std::string::npos) << m;
-  EXPECT_EQ(m.find("mocap:"), std::string::npos) << m;
+  // The estimator's and guidance's parameter files give 1.0 and 30 deg; attitude's scale is given
+  // nowhere: 1. The plant is the vehicle itself, and mocap models none of it.
+  const std::size_t at = m.find("components:\n");
+  ASSERT_NE(at, std::string::npos) << m;
+  EXPECT_EQ(m.substr(at),
+            "components:\n"
+            "  estimator:\n    model.mass_scale: 1.0\n    model.drag_scale: 1.0\n"
+            "  guidance:\n    guidance.model.mass_scale: 1.2\n    guidance.model.drag_scale: 1.0\n"
+            "    guidance.vehicle.max_tilt_deg: 30\n"
+            "  attitude:\n    indi.effectiveness_scale: 1\n    indi.max_tilt_deg: 25\n");
 }
 
 }  // namespace
