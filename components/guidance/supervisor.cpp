@@ -79,6 +79,31 @@ void Supervisor::start_mission(const Eigen::Vector3d& p_WB, StepEvents& events) 
   peer_.reset();
 }
 
+Controller& Supervisor::hold(const Eigen::Vector3d& p_WB, double yaw_rad, double t_s, Target& target,
+                              StepEvents& events) {
+  // Failsafe: stop the leg, hold where the estimate is, land after a while. Trust that
+  // returns before the landing resumes the flightplan; a landing is never undone.
+  Controller& pid = *controllers_.find("pid")->second;
+  if (!holding_) {
+    holding_ = true;
+    hold_since_s_ = t_s;
+    hold_p_W_ = p_WB;
+    hold_yaw_rad_ = yaw_rad;
+    pid.reset();
+    events.hold_started = true;
+  }
+  const double held_s = t_s - hold_since_s_;
+  if (held_s >= p_.untrusted.land_after_s && !landing_) {
+    landing_ = true;
+    events.landing_started = true;
+    events.held_s = held_s;
+  }
+  target.p_WT = hold_p_W_;
+  target.desired_speed_mps = 0.0;
+  target.heading_rad = hold_yaw_rad_;
+  return pid;
+}
+
 Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const std::optional<PeerProgress>& peer) {
   Step s;
   if (ns_to_s(now_ns - e.stamp_ns) > p_.state_timeout_s) {
@@ -110,31 +135,10 @@ Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const st
   }
   const double t_s = ns_to_s(e.stamp_ns);
   const GuidanceState gs = GuidanceState::from_quaternion(e.p_WB, e.v_WB_W, e.q_WB);
-  const Waypoint& w = mission_->active();
-  Target target = target_of(w);
-  Controller* chosen = &controller_for(w);
+  Target target = target_of(mission_->active());
+  Controller* chosen = &controller_for(mission_->active());
   if (!e.position_trusted || landing_) {
-    // Failsafe: stop the leg, hold where the estimate is, land after a while. Trust that
-    // returns before the landing resumes the flightplan; a landing is never undone.
-    Controller& pid = *controllers_.find("pid")->second;
-    if (!holding_) {
-      holding_ = true;
-      hold_since_s_ = t_s;
-      hold_p_W_ = e.p_WB;
-      hold_yaw_rad_ = gs.yaw_rad;
-      pid.reset();
-      s.events.hold_started = true;
-    }
-    const double held_s = t_s - hold_since_s_;
-    if (held_s >= p_.untrusted.land_after_s && !landing_) {
-      landing_ = true;
-      s.events.landing_started = true;
-      s.events.held_s = held_s;
-    }
-    target.p_WT = hold_p_W_;
-    target.desired_speed_mps = 0.0;
-    target.heading_rad = hold_yaw_rad_;
-    chosen = &pid;
+    chosen = &hold(e.p_WB, gs.yaw_rad, t_s, target, s.events);
   } else if (holding_) {
     holding_ = false;
     s.events.trust_returned = true;

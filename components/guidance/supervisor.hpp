@@ -126,6 +126,9 @@ class Supervisor {
   void start_mission(const Eigen::Vector3d& p_WB, StepEvents& events);
   void reset_controllers();
   Controller& controller_for(const Waypoint& w);
+  /// The untrusted-estimate failsafe: starts the hold (and the landing when due), aims target
+  /// at the hold, and returns the controller that flies it.
+  Controller& hold(const Eigen::Vector3d& p_WB, double yaw_rad, double t_s, Target& target, StepEvents& events);
 
   SupervisorParams p_;
   std::map<std::string, std::unique_ptr<Controller>, std::less<>> controllers_;

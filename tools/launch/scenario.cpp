@@ -72,54 +72,12 @@ std::vector<std::string> overrides(const YAML::Node& n, const std::string& where
   return out;
 }
 
-}  // namespace
-
-const ComponentSpec* Scenario::find(const std::string& component) const {
-  for (const auto& c : components) {
-    if (c.name == component) return &c;
-  }
-  return nullptr;
-}
-
-Scenario load_scenario(const std::string& path) {
-  const YAML::Node root = params::load_yaml_file(path, "scenario");
-  only_keys(root,
-            {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
-             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record"},
-            path);
-  Scenario s;
-  s.path = path;
-  s.name = std::filesystem::path(path).stem().string();
-  s.description = get<std::string>(root, "description", path, "text", "");
-  s.vehicle = get<std::string>(root, "vehicle", path, "a file path", s.vehicle);
-  s.mode = choice(root, "mode", path, {"lockstep", "realtime"}, s.mode);
-  s.seed = get<std::uint64_t>(root, "seed", path, "a non-negative integer", s.seed);
-  s.controller = choice(root, "controller", path, {"bangbang", "bangbang-comp", "pid"}, s.controller);
-  s.transport = choice(root, "transport", path, {"shm", "udp"}, s.transport);
-  s.flightplan = get<std::string>(root, "flightplan", path, "a file path", "");
-  if (s.flightplan.empty()) throw ParamError(path + ": key 'flightplan' is required (a file in deploy/flightplans/)");
-  s.end = choice(root, "end", path, {"flightplan", "duration"}, s.end);
-  s.timeout_s = number(root, "timeout_s", path, 0.1, 86400.0, s.timeout_s);
-  s.settle_s = number(root, "settle_s", path, 0.0, 600.0, s.settle_s);
-  s.crash_speed_mps = number(root, "crash_speed_mps", path, 0.1, 100.0, s.crash_speed_mps);
-  if (const YAML::Node rec = root["record"]; rec.IsDefined() && !rec.IsNull()) {
-    only_keys(rec, {"mcap"}, path + ": record");
-    s.record_mcap = get<bool>(rec, "mcap", path + ": record", "true or false", false);
-  }
-  if (const YAML::Node a = root["arena"]; a.IsDefined()) {
-    only_keys(a, {"min", "max"}, path + ": arena");
-    for (const char* key : {"min", "max"}) {
-      const YAML::Node v = a[key];
-      if (!v.IsSequence() || v.size() != 3) throw ParamError(path + ": arena." + key + " must be [north, east, down] in m");
-      for (std::size_t i = 0; i < 3; ++i) (std::string(key) == "min" ? s.arena_min : s.arena_max)[i] = v[i].as<double>();
-    }
-  }
-
+// The components: map (instance name -> executable, params, set, start, restart, transport).
+void read_components(const YAML::Node& root, const std::string& path, Scenario& s) {
   const YAML::Node comps = root["components"];
   if (!comps.IsMap() || comps.size() == 0) {
     throw ParamError(path + ": key 'components' must be a map of instance names to {executable, params, set, start, restart, transport}");
   }
-  std::set<std::string> names;
   for (const auto& kv : comps) {
     ComponentSpec c;
     c.name = kv.first.as<std::string>();
@@ -132,7 +90,6 @@ Scenario load_scenario(const std::string& path) {
     c.start = get<bool>(n, "start", where, "true or false", true);
     c.restart = choice(n, "restart", where, {"never", "on-failure"}, "never");
     c.transport = choice(n, "transport", where, {"shm", "udp"}, s.transport);
-    names.insert(c.name);
     s.components.push_back(c);
   }
   if (std::count_if(s.components.begin(), s.components.end(),
@@ -144,7 +101,12 @@ Scenario load_scenario(const std::string& path) {
     throw ParamError(path + ": components: " + std::to_string(s.components.size()) + " components; allowed: at most " +
                      std::to_string(kMaxParticipantId - 2));
   }
+}
 
+// The faults: list, each naming components of s.
+void read_faults(const YAML::Node& root, const std::string& path, Scenario& s) {
+  std::set<std::string> names;
+  for (const auto& c : s.components) names.insert(c.name);
   if (const YAML::Node faults = root["faults"]; faults.IsDefined()) {
     if (!faults.IsSequence()) throw ParamError(path + ": key 'faults' must be a list");
     for (std::size_t i = 0; i < faults.size(); ++i) {
@@ -188,7 +150,10 @@ Scenario load_scenario(const std::string& path) {
       s.faults.push_back(f);
     }
   }
+}
 
+// The expect: map of metric paths to {min, max} or a value.
+void read_expectations(const YAML::Node& root, const std::string& path, Scenario& s) {
   if (const YAML::Node expect = root["expect"]; expect.IsDefined()) {
     if (!expect.IsMap()) throw ParamError(path + ": key 'expect' must be a map of metric paths to {min, max} or a value");
     for (const auto& kv : expect) {
@@ -206,6 +171,54 @@ Scenario load_scenario(const std::string& path) {
       s.expect.push_back(e);
     }
   }
+}
+
+}  // namespace
+
+const ComponentSpec* Scenario::find(const std::string& component) const {
+  for (const auto& c : components) {
+    if (c.name == component) return &c;
+  }
+  return nullptr;
+}
+
+Scenario load_scenario(const std::string& path) {
+  const YAML::Node root = params::load_yaml_file(path, "scenario");
+  only_keys(root,
+            {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
+             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record"},
+            path);
+  Scenario s;
+  s.path = path;
+  s.name = std::filesystem::path(path).stem().string();
+  s.description = get<std::string>(root, "description", path, "text", "");
+  s.vehicle = get<std::string>(root, "vehicle", path, "a file path", s.vehicle);
+  s.mode = choice(root, "mode", path, {"lockstep", "realtime"}, s.mode);
+  s.seed = get<std::uint64_t>(root, "seed", path, "a non-negative integer", s.seed);
+  s.controller = choice(root, "controller", path, {"bangbang", "bangbang-comp", "pid"}, s.controller);
+  s.transport = choice(root, "transport", path, {"shm", "udp"}, s.transport);
+  s.flightplan = get<std::string>(root, "flightplan", path, "a file path", "");
+  if (s.flightplan.empty()) throw ParamError(path + ": key 'flightplan' is required (a file in deploy/flightplans/)");
+  s.end = choice(root, "end", path, {"flightplan", "duration"}, s.end);
+  s.timeout_s = number(root, "timeout_s", path, 0.1, 86400.0, s.timeout_s);
+  s.settle_s = number(root, "settle_s", path, 0.0, 600.0, s.settle_s);
+  s.crash_speed_mps = number(root, "crash_speed_mps", path, 0.1, 100.0, s.crash_speed_mps);
+  if (const YAML::Node rec = root["record"]; rec.IsDefined() && !rec.IsNull()) {
+    only_keys(rec, {"mcap"}, path + ": record");
+    s.record_mcap = get<bool>(rec, "mcap", path + ": record", "true or false", false);
+  }
+  if (const YAML::Node a = root["arena"]; a.IsDefined()) {
+    only_keys(a, {"min", "max"}, path + ": arena");
+    for (const char* key : {"min", "max"}) {
+      const YAML::Node v = a[key];
+      if (!v.IsSequence() || v.size() != 3) throw ParamError(path + ": arena." + key + " must be [north, east, down] in m");
+      for (std::size_t i = 0; i < 3; ++i) (std::string(key) == "min" ? s.arena_min : s.arena_max)[i] = v[i].as<double>();
+    }
+  }
+
+  read_components(root, path, s);
+  read_faults(root, path, s);
+  read_expectations(root, path, s);
   return s;
 }
 
