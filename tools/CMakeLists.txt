@@ -18,6 +18,9 @@ target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nl
 # Scenarios and the launcher.
 add_library(swiftlet_launch STATIC
   launch/scenario.cpp
+  launch/run_plan.cpp
+  launch/run_supervisor.cpp
+  launch/run_directory.cpp
   launch/launcher.cpp
   launch/hosted_component.cpp
   launch/launch_command.cpp)
@@ -25,9 +28,15 @@ target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission sw
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
-# In-process closed loop (plant + INDI + guidance, no DDS), the transition-loss fit and the PID tuning.
+# The in-process simulation harness (plant + IMU + INDI, with mocap and the estimator when asked
+# for; no DDS), shared by the tools, the tests and the benchmarks.
+add_library(swiftlet_sim_harness STATIC sim_harness.cpp)
+target_link_libraries(swiftlet_sim_harness PUBLIC swiftlet_sim swiftlet_attitude swiftlet_estimator swiftlet_mocap
+  swiftlet_root_include PRIVATE swiftlet_warnings)
+
+# Guidance flown in the harness, the transition-loss fit and the PID tuning.
 add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp transition_fit.cpp pid_tuning.cpp)
-target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_mission swiftlet_params
+target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim_harness swiftlet_guidance swiftlet_mission swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The launcher refuses, with exit code 2 and a message naming the file and the key, before any
 # component starts: a vehicle file that cannot fly, components given different vehicle files,
-# bangbang-comp for a vehicle without a transition fit. And a vehicle a user writes is flown
+# bangbang-comp for a vehicle without a transition fit, a PID tuning file that does not exist. And a vehicle a user writes is flown
 # with every component on it.
 # usage: refusals.sh SWIFTLET_CLI SOURCE_DIR OUT_DIR DOMAIN
 set -uo pipefail
@@ -29,6 +29,8 @@ expect_refusal mismatch "component 'estimator' is given vehicle_file" --vehicle 
   --set estimator.vehicle_file=vehicles/bebop.yaml
 expect_refusal no-fit "bangbang-comp needs this vehicle's transition fit" --vehicle "$out/my.yaml" \
   --controller bangbang-comp
+expect_refusal no-pid-file "key 'pid_file': $out/none.pid.yaml does not exist" --vehicle "$out/my.yaml" \
+  --set "guidance.pid_file=$out/none.pid.yaml"
 
 # Flown, every component on it (the start-up log of each names the file and its mass).
 "$cli" launch "$src/deploy/scenarios/forward.yaml" --lockstep --compose --quiet --domain "$domain" \
@@ -39,3 +41,7 @@ for c in plant estimator guidance attitude; do
 done
 grep -q "mass_kg: 0.9" "$out/flown/model.yaml" || fail "model.yaml does not record the vehicle"
 echo "ok: my.yaml flown by plant, estimator, guidance and attitude"
+# Without a PID tuning of its own, guidance says so and how to make one.
+grep -qF "pid: no tuning for this vehicle ($out/my.pid.yaml)" "$out/flown/logs/guidance.log" \
+  || fail "guidance does not warn that my.yaml has no PID tuning"
+echo "ok: guidance warns that my.yaml has no PID tuning"
