@@ -166,7 +166,9 @@ struct AltitudeParams {
 /// 30 deg max tilt, legs of 2 to 8 m forward and forward-sideways) for what the thesis's PID
 /// shows in Table III: a high-gain velocity loop that barely overshoots (1-2 cm) and still
 /// arrives. Linearised, e'' + (kp_vel + Cd/m) e' + kp_vel kp_pos e = 0 gives a damping of 0.8;
-/// a stiffer position gain overshoots once braking saturates at the tilt limit.
+/// a stiffer position gain overshoots once braking saturates at the tilt limit. On vehicles with
+/// less drag it saturates sooner: each vehicle's kp_pos_per_s is in <vehicle>.pid.yaml (`swiftlet
+/// tune-pid`), which guidance applies over these defaults (docs/vehicles.md, PID gains per vehicle).
 struct PidParams {
   double kp_pos_per_s = 3.0;          // 1/s, velocity command per m of position error
   double max_speed_mps = 10.0;        // m/s, horizontal velocity command limit (thesis: 10 m/s)
