@@ -15,7 +15,7 @@ components:
   attitude: {}
 expect:
   outcome: completed
-  max_touchdown_speed_mps: {max: 1.0}
+  max_touchdown_speed_mps: {min: 0.4, max: 0.6}  # the configured rate (guidance's untrusted.land_rate_mps, 0.5 m/s)
   final_position_m[2]: {min: -0.1}
 # Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
 # to check before flying it with another (--vehicle FILE).

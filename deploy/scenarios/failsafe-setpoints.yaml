@@ -21,7 +21,7 @@ faults:
   - {at_s: 6.0, kill: guidance}
 expect:
   outcome: completed
-  max_touchdown_speed_mps: {max: 1.0}
+  max_touchdown_speed_mps: {min: 0.35, max: 0.65}  # the configured rate (the attitude failsafe's descent rate, 0.5 m/s; wider: it flies in real time)
   final_position_m[2]: {min: -0.1}
 # Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what
 # to check before flying it with another (--vehicle FILE).
