@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# `swiftlet ctl` against a running real-time launch: a swap, refusals with exit code 2, a restart;
+# `swiftlet ctl` against a running real-time launch: a swap, the client's and each of the
+# launcher's refusals with exit code 2 and its message, a restart;
 # then the recording's handovers must show the swap.
 # usage: ctl.sh SWIFTLET_CLI SCENARIO OUT_DIR DOMAIN
 set -uo pipefail
@@ -13,11 +14,23 @@ sleep 4  # into the flight: take-off done, first leg under way
 "$cli" ctl kill nosuch --domain "$domain" 2> "$out/nosuch.err"; rc=$?
 [ $rc -eq 2 ] || fail "kill nosuch: exit $rc, expected 2"
 grep -q "allowed: plant, mocap, estimator, guidance, pid, attitude" "$out/nosuch.err" || fail "kill nosuch: $(cat "$out/nosuch.err")"
-"$cli" ctl start pid --domain "$domain" 2> "$out/start.err"; rc=$?
-[ $rc -eq 2 ] || fail "start pid while it runs: exit $rc, expected 2"
+# Refusals: the client's own (argument count), then each of the launcher's, checked by its
+# message so that a refusal the client makes up cannot pass for the launcher's.
 "$cli" ctl swap guidance --domain "$domain" 2> /dev/null; rc=$?
 [ $rc -eq 2 ] || fail "swap with one component: exit $rc, expected 2"
+refused() {  # the message the launcher must answer with, then the ctl arguments
+  local text="$1"; shift
+  "$cli" ctl "$@" --domain "$domain" 2> "$out/refused.err"; local rc=$?
+  [ $rc -eq 2 ] || fail "ctl $*: exit $rc, expected 2 ($(cat "$out/refused.err"))"
+  grep -qF -- "$text" "$out/refused.err" || fail "ctl $*: no '$text' in: $(cat "$out/refused.err")"
+}
+refused "start pid: it is running already" start pid
+refused "swap guidance: no replacement 'nosuch'" swap guidance nosuch
+refused "swap pid attitude: attitude is running already" swap pid attitude
+refused "the plant cannot be stopped by hand" stop plant
 sleep 2
+refused "kill guidance: it is not running" kill guidance
+refused "stop guidance: it is not running" stop guidance
 "$cli" ctl restart pid --domain "$domain" --timeout 30 || fail "restart pid failed"
 wait $launch || fail "the launch failed"
 grep -q '"from": "guidance"' "$out/run/metrics.json" && grep -q '"to": "pid"' "$out/run/metrics.json" ||
