@@ -9,6 +9,24 @@ function(swiftlet_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
+# DDS domains for test flights. Domains above 100 put their UDP ports into Linux's ephemeral
+# range (the launcher warns), where any socket may take a discovery port, so tests stay at or
+# below it. Domains 1-18 are a pool: swiftlet_pool_domain gives each caller the next one in
+# turn, and swiftlet_domain_lock makes a test hold its domain as a RESOURCE_LOCK, so that tests
+# sharing a pool domain never run at the same time. The other tests name fixed domains 19-100
+# (each file says which).
+set_property(GLOBAL PROPERTY swiftlet_pool_next 0)
+function(swiftlet_pool_domain out_var)
+  get_property(n GLOBAL PROPERTY swiftlet_pool_next)
+  math(EXPR domain "${n} % 18 + 1")
+  math(EXPR n "${n} + 1")
+  set_property(GLOBAL PROPERTY swiftlet_pool_next ${n})
+  set(${out_var} ${domain} PARENT_SCOPE)
+endfunction()
+function(swiftlet_domain_lock test domain)
+  set_property(TEST ${test} APPEND PROPERTY RESOURCE_LOCK dds_domain_${domain})
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(sim)
 add_subdirectory(vehicle)

@@ -39,10 +39,14 @@ add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp tra
 target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim_harness swiftlet_guidance swiftlet_mission swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
+# Transition samples from a launcher's recording (`fit-transition RUN_DIR`).
+add_library(swiftlet_recorded_transitions STATIC recorded_transitions.cpp)
+target_link_libraries(swiftlet_recorded_transitions PUBLIC swiftlet_sim_flight swiftlet_report PRIVATE swiftlet_warnings)
+
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp
   report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
-target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_recorded_transitions swiftlet_common swiftlet_sim
   swiftlet_guidance swiftlet_warnings)
 
 # The topic tools: `swiftlet topic list|hz|delay|echo` on a running launch.

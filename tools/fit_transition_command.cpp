@@ -1,5 +1,7 @@
 #include "tools/fit_transition_command.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +15,7 @@
 #include "common/paths.hpp"
 #include "sim/vehicle_params.hpp"
 #include "vehicle/vehicle_file.hpp"
+#include "tools/recorded_transitions.hpp"
 #include "tools/transition_fit.hpp"
 #include "tools/transition_samples.hpp"
 
@@ -89,6 +92,32 @@ void generate(const FitOptions& o) {
             << " samples, " << flights.size() - static_cast<std::size_t>(used) << " flights without a usable switch\n";
 }
 
+// The switches of a launcher's run: its recording, with its copy of the vehicle file.
+void append_recorded(const std::string& dir, std::vector<TransitionSample>& samples) {
+  const std::string vehicle_file = (fs::path(dir) / "vehicle.yaml").string();
+  if (!fs::is_regular_file(vehicle_file)) {
+    throw std::runtime_error(dir + ": a launcher's run directory holds vehicle.yaml beside recording.sqlite; it has none");
+  }
+  const sim::VehicleParams vehicle = vehicle::load_vehicle_file(vehicle_file);
+  std::uint64_t undecodable = 0;
+  recorder::Recording rec((fs::path(dir) / "recording.sqlite").string(), recorder::Recording::Mode::ReadOnly);
+  const RecordedTransitions t = recorded_transitions(report::load_run(rec, &undecodable), vehicle);
+  for (const std::string& why : t.skipped) std::cerr << dir << ": " << why << "\n";
+  for (std::size_t i = 0; i < t.samples.size(); ++i) {
+    const TransitionSample& s = t.samples[i];
+    char line[200];
+    std::snprintf(line, sizeof line, "leg %d: %s at %.2f m/s, rotation %.1f deg: dt %.3f s, dy %.3f m, dv %.3f m/s",
+                  t.sample_legs[i], std::string(to_string(s.model)).c_str(), s.switch_speed_mps,
+                  s.rotation_rad * 180.0 / M_PI, s.dt_s, s.dp_m, s.dv_mps);
+    std::cerr << dir << ": " << line << "\n";
+  }
+  std::cerr << "fit-transition: " << dir << ": recording, " << t.legs << " legs, " << t.samples.size() << " samples, "
+            << t.skipped.size() << " legs without a usable switch";
+  if (undecodable > 0) std::cerr << ", " << undecodable << " undecodable samples";
+  std::cerr << "\n";
+  samples.insert(samples.end(), t.samples.begin(), t.samples.end());
+}
+
 int run(const FitOptions& o) {
   std::vector<std::string> runs = o.runs;
   if (!o.generate.empty()) {
@@ -102,8 +131,12 @@ int run(const FitOptions& o) {
   for (const std::string& r : runs) {
     const bool dir = fs::is_directory(r);
     const std::string file = dir ? (fs::path(r) / "transitions.csv").string() : r;
+    if (dir && !fs::exists(file) && fs::is_regular_file(fs::path(r) / "recording.sqlite")) {
+      append_recorded(r, samples);
+      continue;
+    }
     if (!fs::is_regular_file(file)) {
-      throw std::runtime_error(file + (dir ? ": no such file (a RUN_DIR must hold transitions.csv)"
+      throw std::runtime_error(file + (dir ? ": no such file (a RUN_DIR must hold transitions.csv or a launcher's recording.sqlite)"
                                            : ": no such RUN_DIR or transitions file"));
     }
     const TransitionCsv csv = parse_transition_csv(read_text(file));
@@ -148,7 +181,8 @@ void add_fit_transition_command(CLI::App& app) {
   auto opts = std::make_shared<FitOptions>();
   CLI::App* cmd = app.add_subcommand(
       "fit-transition", "Fit the transition-loss models (dt, dy, dv per pitch forward/backward and roll) to runs");
-  cmd->add_option("runs", opts->runs, "RUN_DIR holding transitions.csv (or the CSV file itself)");
+  cmd->add_option("runs", opts->runs,
+                  "RUN_DIR holding transitions.csv (or the CSV file itself), or a launcher's run directory (its recording)");
   cmd->add_option("--generate", opts->generate,
                   "First fly seeded in-process legs with plain bang-bang and write OUT_DIR/transitions.csv");
   cmd->add_option("--count", opts->count, "Flights to generate")->capture_default_str();

@@ -170,3 +170,11 @@ add_test(NAME integration.verbs.sweep_and_report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verbs.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
     ${CMAKE_BINARY_DIR}/test-runs/verbs 98)
 set_tests_properties(integration.verbs.sweep_and_report PROPERTIES LABELS integration TIMEOUT 300)
+
+# `fit-transition RUN_DIR` on a launcher's recording, and bangbang-comp flown on that fit.
+swiftlet_pool_domain(domain)
+add_test(NAME integration.verbs.fit_transition_from_recording
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_from_recording.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/fit-from-recording ${domain})
+set_tests_properties(integration.verbs.fit_transition_from_recording PROPERTIES LABELS integration TIMEOUT 300)
+swiftlet_domain_lock(integration.verbs.fit_transition_from_recording ${domain})

@@ -5,11 +5,10 @@ target_compile_definitions(test_vehicle PRIVATE SWIFTLET_DEPLOY_DIR="${SWIFTLET_
 
 # Every shipped vehicle flies the six Table III primitives and the rectangle with every
 # controller, in lockstep and composed in one process (the cheapest deterministic run), named by
-# --vehicle so that every component is given the vehicle (domains 150-212). Then, per vehicle,
+# --vehicle so that every component is given the vehicle (pool domains, tests/CMakeLists.txt). Then, per vehicle,
 # the thesis's ordering: bang-bang arrives before PID on every primitive and laps the rectangle
 # faster, and compensation cuts bang-bang's overshoot on all of them. PID flies the gains of
 # each vehicle's <name>.pid.yaml (docs/vehicles.md, PID gains per vehicle).
-set(domain 149)
 set(primitives forward backward sideways forward-sideways forward-up forward-down)
 foreach(vehicle bebop crazyflie camera-quad)
   set(runs_${vehicle}_primitives)
@@ -20,7 +19,7 @@ foreach(vehicle bebop crazyflie camera-quad)
       set(group rectangle)
     endif()
     foreach(controller bangbang bangbang-comp pid)
-      math(EXPR domain "${domain} + 1")
+      swiftlet_pool_domain(domain)
       set(run ${CMAKE_BINARY_DIR}/test-runs/vehicles/${vehicle}/${scenario}-${controller})
       list(APPEND runs_${vehicle}_${group} ${run})
       add_test(NAME vehicle.${vehicle}.${scenario}.${controller}
@@ -29,6 +28,7 @@ foreach(vehicle bebop crazyflie camera-quad)
           --domain ${domain} --out ${run})
       set_tests_properties(vehicle.${vehicle}.${scenario}.${controller} PROPERTIES LABELS vehicle TIMEOUT 300
         FIXTURES_SETUP vehicle_${vehicle}_${group})
+      swiftlet_domain_lock(vehicle.${vehicle}.${scenario}.${controller} ${domain})
     endforeach()
   endforeach()
   add_test(NAME vehicle.${vehicle}.primitives.ordering
