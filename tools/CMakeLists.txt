@@ -30,6 +30,8 @@ add_library(swiftlet_sim_flight STATIC sim_flight.cpp transition_samples.cpp tra
 target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude swiftlet_guidance swiftlet_params
   swiftlet_root_include PRIVATE swiftlet_warnings)
 
+add_subdirectory(optimal)
+
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp
   report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
