@@ -33,10 +33,11 @@ target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim swiftlet_attitude 
 add_subdirectory(optimal)
 
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp
-  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
+  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp
+  optimal_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
-  swiftlet_guidance swiftlet_warnings)
+  swiftlet_guidance swiftlet_optimal swiftlet_mission nlohmann_json::nlohmann_json swiftlet_warnings)
 
 # The topic tools: `swiftlet topic list|hz|delay|echo` on a running launch.
 add_library(swiftlet_topic STATIC topic/topic_types.cpp topic/echo_yaml.cpp topic/qos_profile.cpp topic/monitor.cpp

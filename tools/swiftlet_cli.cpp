@@ -6,6 +6,7 @@
 #include "tools/import_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
+#include "tools/optimal_command.hpp"
 #include "tools/param_command.hpp"
 #include "tools/plan_command.hpp"
 #include "tools/sweep_command.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_param_command(app);
   swiftlet::tools::add_ctl_command(app);
   swiftlet::tools::add_topic_command(app);
+  swiftlet::tools::add_optimal_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,7 @@
 
 #include "components/guidance/params.hpp"
 #include "components/guidance/switching.hpp"
+#include "tools/optimal/flightplan_problems.hpp"
 #include "tools/optimal/problem.hpp"
 
 namespace swiftlet::optimal {
@@ -135,6 +136,12 @@ TEST(Optimal, BadProblemsGiveAStatusAndNoOptimum) {
   Problem neg = rest_to_rest(ModelLevel::PointMass, {0, 0, -1}, {1, 0, -1});
   neg.points[1].acceptance_radius_m = -0.1;
   EXPECT_EQ(solve(neg, v).status, Status::InvalidProblem);
+  // A tilt limit beyond the vehicle's.
+  Problem steep = rest_to_rest(ModelLevel::PointMass, {0, 0, -1}, {1, 0, -1});
+  steep.max_tilt_deg = 75.0;
+  const Solution b = solve(steep, v);
+  EXPECT_EQ(b.status, Status::InvalidProblem);
+  EXPECT_NE(b.message.find("max_tilt_deg"), std::string::npos) << b.message;
   // IPOPT stopped by its iteration limit: no optimum, a status that says so.
   OptimalParams few;
   few.max_iterations = 10;
@@ -142,6 +149,42 @@ TEST(Optimal, BadProblemsGiveAStatusAndNoOptimum) {
   EXPECT_EQ(c.status, Status::NotConverged) << c.time_s;
   EXPECT_EQ(exit_code(c.status), 4);
   EXPECT_NE(c.message.find("Maximum_Iterations_Exceeded"), std::string::npos) << c.message;
+}
+
+TEST(Optimal, SuggestedSpeedsAreTheLapsPassingSpeedsAlongEachLeg) {
+  const vehicle::VehicleParams v;
+  guidance::Flightplan plan;
+  plan.laps = 3;
+  plan.loop_start = 1;
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(3, 0, -1), Eigen::Vector3d(3, 4, -1),
+                                   Eigen::Vector3d(0, 4, -1), Eigen::Vector3d(0, 0, -1)}) {
+    guidance::Waypoint w;
+    w.p_W = p;
+    w.speed_mps = 2.0;
+    w.acceptance_radius_m = 0.7;
+    plan.waypoints.push_back(w);
+  }
+  plan.waypoints[0].speed_mps = 0.0;
+  ASSERT_TRUE(has_lap(plan));
+  Problem lap = lap_problem(plan, ModelLevel::PointMass);
+  lap.max_tilt_deg = 30.0;
+  ASSERT_EQ(lap.points.size(), 5u);
+  const Solution s = solve(lap, v);
+  ASSERT_EQ(s.status, Status::Optimal) << s.message;
+  const std::vector<double> speeds = suggested_speeds(plan, s);
+  ASSERT_EQ(speeds.size(), 5u);
+  EXPECT_EQ(speeds[0], 0.0);  // the take-off flies once and keeps its speed
+  // Corner 2 is entered along +east from corner 1.
+  EXPECT_NEAR(speeds[2], s.pass_velocity_W[2].y(), 0.005 + 1e-9);
+  // The rectangle is symmetric under a half turn: corners 1 and 3, 2 and 4 alike.
+  EXPECT_NEAR(speeds[1], speeds[3], 0.02);
+  EXPECT_NEAR(speeds[2], speeds[4], 0.02);
+  // Below the top speed the 30 deg tilt sustains against drag.
+  const double top_mps = v.gravity_mps2 * std::tan(30.0 * M_PI / 180.0) * v.mass_kg / v.drag_coefficient_kgps;
+  for (std::size_t i = 1; i < 5; ++i) {
+    EXPECT_GT(speeds[i], 0.5);
+    EXPECT_LT(speeds[i], top_mps);
+  }
 }
 
 }  // namespace

@@ -30,8 +30,10 @@ class CollocationNlp final : public Ipopt::TNLP {
   static constexpr int NL = 2 * NK + 1;    // local variables of one interval: two knots and the duration
 
   /// start: a full initial iterate (knots then durations), as from initial_guess() or a coarser mesh.
-  CollocationNlp(const Model& model, const Problem& problem, int intervals_per_leg, std::vector<double> start)
-      : model_(model), p_(problem), n_(intervals_per_leg), start_(std::move(start)) {
+  /// altitude_band_m: for a model with an altitude state, how far it may leave the points' altitudes.
+  CollocationNlp(const Model& model, const Problem& problem, int intervals_per_leg, double altitude_band_m,
+                 std::vector<double> start)
+      : model_(model), p_(problem), n_(intervals_per_leg), altitude_band_m_(altitude_band_m), start_(std::move(start)) {
     legs_ = static_cast<int>(p_.points.size()) - 1;
     knots_ = legs_ * n_ + 1;
     for (int i = 0; i < static_cast<int>(p_.points.size()); ++i) {
@@ -94,6 +96,15 @@ class CollocationNlp final : public Ipopt::TNLP {
         const Bounds b = model_.state_bounds(i);
         x_l[knot_index(k, i)] = b.lower;
         x_u[knot_index(k, i)] = b.upper;
+      }
+      if (Model::kPosDims == 3) {
+        double lowest = 1e19, highest = -1e19;
+        for (const auto& q : p_.points) {
+          lowest = std::min(lowest, q.p_W.z());
+          highest = std::max(highest, q.p_W.z());
+        }
+        x_l[knot_index(k, 2)] = std::max(x_l[knot_index(k, 2)], lowest - altitude_band_m_);
+        x_u[knot_index(k, 2)] = std::min(x_u[knot_index(k, 2)], highest + altitude_band_m_);
       }
       for (int i = 0; i < NU; ++i) {
         const Bounds b = model_.input_bounds(i);
@@ -341,6 +352,7 @@ class CollocationNlp final : public Ipopt::TNLP {
   Model model_;
   Problem p_;
   int n_;
+  double altitude_band_m_;
   int legs_ = 0;
   int knots_ = 0;
   std::vector<int> sphere_points_;

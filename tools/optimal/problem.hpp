@@ -23,6 +23,8 @@ struct OptimalParams {
                                       //    the doubled one that counts as converged
   double solver_tolerance = 1e-8;     // -, IPOPT's tol
   int max_iterations = 3000;          // -, IPOPT's max_iter per solve
+  double altitude_band_m = 0.1;       // m, the rigid-body model stays this close to the altitudes of its
+                                      //    points: the flown guidance holds altitude
 
   template <class V>
   void visit(V& v) {
@@ -31,6 +33,8 @@ struct OptimalParams {
              "-, largest relative change of the minimum time when the mesh is doubled");
     v.number("solver_tolerance", solver_tolerance, 1e-12, 1e-3, "-, IPOPT convergence tolerance (tol)");
     v.number("max_iterations", max_iterations, 10, 100000, "-, IPOPT iteration limit per solve");
+    v.number("altitude_band_m", altitude_band_m, 0.0, 100.0,
+             "m, rigid-body model: largest distance above or below the altitudes of the points");
   }
 };
 
@@ -47,6 +51,8 @@ struct Problem {
   std::optional<Eigen::Vector3d> v_end_W;        // m/s, NED; empty: free
   bool periodic = false;                         // the end state equals the start state (a lap)
   double heading_rad = 0.0;                      // rad, yaw held throughout
+  double max_tilt_deg = 0.0;                     // deg, the flight's tilt limit (the guidance's vehicle.max_tilt_deg),
+                                                 //   at most the vehicle's; 0: the vehicle's
 };
 
 enum class Status {

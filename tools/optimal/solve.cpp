@@ -70,7 +70,7 @@ struct MeshResult {
 template <class Model>
 MeshResult solve_mesh(const Model& model, const Problem& p, int intervals, std::vector<double> start,
                       const OptimalParams& s) {
-  Ipopt::SmartPtr<CollocationNlp<Model>> nlp = new CollocationNlp<Model>(model, p, intervals, std::move(start));
+  Ipopt::SmartPtr<CollocationNlp<Model>> nlp = new CollocationNlp<Model>(model, p, intervals, s.altitude_band_m, std::move(start));
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
@@ -213,8 +213,24 @@ int exit_code(Status s) {
   return 6;
 }
 
-std::string validate(const Problem& p, const vehicle::VehicleParams& v) {
-  if (std::string e = v.validate(); !e.empty()) return "vehicle: " + e;
+namespace {
+// The vehicle as this flight may use it: the problem's tilt limit in place of the vehicle's.
+vehicle::VehicleParams flown_vehicle(const Problem& p, const vehicle::VehicleParams& v) {
+  vehicle::VehicleParams f = v;
+  if (p.max_tilt_deg > 0.0) f.max_tilt_deg = p.max_tilt_deg;
+  return f;
+}
+}  // namespace
+
+std::string validate(const Problem& p, const vehicle::VehicleParams& vehicle_file) {
+  if (std::string e = vehicle_file.validate(); !e.empty()) return "vehicle: " + e;
+  if (!std::isfinite(p.max_tilt_deg) || p.max_tilt_deg < 0.0 || p.max_tilt_deg > vehicle_file.max_tilt_deg) {
+    std::ostringstream m;
+    m << "max_tilt_deg " << p.max_tilt_deg << " deg: allowed 0 (the vehicle's) or up to the vehicle's "
+      << vehicle_file.max_tilt_deg << " deg";
+    return m.str();
+  }
+  const vehicle::VehicleParams v = flown_vehicle(p, vehicle_file);
   if (p.points.size() < 2) return "a problem needs at least two points (start and end)";
   if (!std::isfinite(p.heading_rad)) return "heading must be finite";
   const bool point_mass = p.level == ModelLevel::PointMass;
@@ -251,8 +267,9 @@ std::string validate(const Problem& p, const vehicle::VehicleParams& v) {
   return {};
 }
 
-Solution solve(const Problem& p, const vehicle::VehicleParams& v, const OptimalParams& s) {
-  if (std::string e = validate(p, v); !e.empty()) {
+Solution solve(const Problem& p, const vehicle::VehicleParams& vehicle_file, const OptimalParams& s) {
+  const vehicle::VehicleParams v = flown_vehicle(p, vehicle_file);
+  if (std::string e = validate(p, vehicle_file); !e.empty()) {
     Solution out;
     out.status = Status::InvalidProblem;
     out.message = e;
