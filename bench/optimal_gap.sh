@@ -19,7 +19,8 @@ controllers="bangbang bangbang-comp pid"
 mkdir -p "$work"
 echo "work directory: $work (tilt limit $tilt deg)" >&2
 
-fly() {  # scenario-file out-dir controller
+fly() {  # scenario-file out-dir controller; a finished run directory is kept (lockstep: the same run)
+  [ -f "$2/metrics.json" ] && return 0
   "$swiftlet" launch "$1" --lockstep --compose --controller "$3" --domain "$domain" --quiet --no-report --out "$2" \
     >"$2.log" 2>&1 || { echo "launch $1 $3 failed: $2.log" >&2; exit 1; }
 }
@@ -47,21 +48,21 @@ work, primitives, controllers = sys.argv[1], sys.argv[2].split(), sys.argv[3].sp
 load = lambda p: json.load(open(f"{work}/{p}"))
 levels = ["point-mass", "rigid-body"]
 
-def leg_time(run, frm, to):
-    legs = [l for l in load(f"{run}/metrics.json")["legs"] if l["from"] == frm and l["to"] == to]
-    return legs[0]["time_of_arrival_s"]
+def leg(run, frm, to):
+    return [l for l in load(f"{run}/metrics.json")["legs"] if l["from"] == frm and l["to"] == to][0]
 
 def last_lap(run):
     return load(f"{run}/metrics.json")["laps"][-1]["lap_time_s"]
 
-print("| primitive | optimum (a) s | optimum (b) s | " + " | ".join(f"{c} s (/a, /b)" for c in controllers) + " |")
+print("| primitive | optimum (a) s | optimum (b) s | " + " | ".join(f"{c} s (/a, /b; velocity error)" for c in controllers) + " |")
 print("|---|---|---|" + "---|" * len(controllers))
 for s in primitives:
     opt = [load(f"opt-{s}-{l}.json")["min_time_s"] for l in levels]
     cells = []
     for c in controllers:
-        t = leg_time(f"fly-{s}-{c}", 0, 1)
-        cells.append(f"{t:.3f} ({t/opt[0]:.2f}, {t/opt[1]:.2f})")
+        l = leg(f"fly-{s}-{c}", 0, 1)
+        t = l["time_of_arrival_s"]
+        cells.append(f"{t:.3f} ({t/opt[0]:.2f}, {t/opt[1]:.2f}; {l['velocity_error_mps']:.2f} m/s)")
     print(f"| {s} | {opt[0]:.3f} | {opt[1]:.3f} | " + " | ".join(cells) + " |")
 print()
 opt = [load(f"opt-rectangle-{l}.json")["min_time_s"] for l in levels]

@@ -23,8 +23,9 @@ struct OptimalParams {
                                       //    the doubled one that counts as converged
   double solver_tolerance = 1e-8;     // -, IPOPT's tol
   int max_iterations = 3000;          // -, IPOPT's max_iter per solve
-  double altitude_band_m = 0.1;       // m, the rigid-body model stays this close to the altitudes of its
-                                      //    points: the flown guidance holds altitude
+  double altitude_band_m = 0.0;       // m, the rigid-body model stays this close to the altitudes of its
+                                      //    points: the flown guidance holds altitude, and thrust beyond
+                                      //    W / (cos theta cos phi) within a band buys horizontal acceleration
 
   template <class V>
   void visit(V& v) {

@@ -67,9 +67,12 @@ struct MeshResult {
   int iterations = 0;
 };
 
+// warm: the start is a converged optimum at half the resolution. Its bang-bang inputs sit on
+// their bounds, and IPOPT's default barrier start (mu 0.1, bounds pushed 1 % inward) throws that
+// away and can end in another local optimum; a small mu keeps it.
 template <class Model>
 MeshResult solve_mesh(const Model& model, const Problem& p, int intervals, std::vector<double> start,
-                      const OptimalParams& s) {
+                      const OptimalParams& s, bool warm) {
   Ipopt::SmartPtr<CollocationNlp<Model>> nlp = new CollocationNlp<Model>(model, p, intervals, s.altitude_band_m, std::move(start));
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -77,6 +80,11 @@ MeshResult solve_mesh(const Model& model, const Problem& p, int intervals, std::
   app->Options()->SetNumericValue("tol", s.solver_tolerance);
   app->Options()->SetIntegerValue("max_iter", s.max_iterations);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (warm) {
+    app->Options()->SetNumericValue("mu_init", 1e-5);
+    app->Options()->SetNumericValue("bound_push", 1e-6);
+    app->Options()->SetNumericValue("bound_frac", 1e-6);
+  }
   MeshResult r;
   r.ipopt = app->Initialize();
   if (r.ipopt != Ipopt::Solve_Succeeded) return r;
@@ -156,7 +164,7 @@ Solution solve_with(const Model& model, const Problem& p, const vehicle::Vehicle
   const int n = s.intervals_per_leg;
   const double accel_guess = 0.5 * level_accel_limit_mps2(v);
   const MeshResult coarse =
-      solve_mesh(model, p, n, CollocationNlp<Model>::initial_guess(model, p, n, accel_guess), s);
+      solve_mesh(model, p, n, CollocationNlp<Model>::initial_guess(model, p, n, accel_guess), s, false);
   out.iterations = coarse.iterations;
   out.solver_status = ipopt_name(coarse.ipopt);
   out.status = status_of(coarse.ipopt);
@@ -166,7 +174,7 @@ Solution solve_with(const Model& model, const Problem& p, const vehicle::Vehicle
     return out;
   }
   out.coarse_time_s = total_time<Model>(coarse.z, legs);
-  const MeshResult fine = solve_mesh(model, p, 2 * n, refine<Model>(coarse.z, legs * n + 1, legs), s);
+  const MeshResult fine = solve_mesh(model, p, 2 * n, refine<Model>(coarse.z, legs * n + 1, legs), s, true);
   out.iterations += fine.iterations;
   out.solver_status = ipopt_name(fine.ipopt);
   out.status = status_of(fine.ipopt);
