@@ -12,8 +12,8 @@ add_library(swiftlet_report STATIC
   report/build_report.cpp
   report/csv_export.cpp
   report/compare.cpp)
-target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nlohmann_json::nlohmann_json Eigen3::Eigen
-  swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs swiftlet_optimal nlohmann_json::nlohmann_json Eigen3::Eigen
+  swiftlet_root_include PRIVATE swiftlet_common swiftlet_warnings)
 
 # Scenarios and the launcher.
 add_library(swiftlet_launch STATIC

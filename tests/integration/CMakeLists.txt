@@ -79,7 +79,8 @@ add_test(NAME scenario.realtime_smoke
     --domain 53 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
 # Real-time flights run alone: beside two lockstep launches (scenario.determinism) on the 2-core
 # CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
-set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
+# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
+set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
 
 # Real time, event-driven: the estimator publishes on mocap, attitude re-solves for setpoints
 # from new mocap samples, bodies run inline on the listener threads; the flight still meets the
@@ -88,7 +89,8 @@ add_test(NAME scenario.realtime_event
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet
     --set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event
     --domain 72 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_event)
-set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
+# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
+set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
 
 # Ctrl-C and a crashing component leave no process behind (domains 54-55).
 swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
@@ -138,7 +140,8 @@ set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TI
 add_test(NAME scenario.ctl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
     ${CMAKE_BINARY_DIR}/test-runs/ctl 70)
-set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
+# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
+set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
 
 # Hot-standby estimator in lockstep (domain 71): the primary estimator is killed mid-leg and the
 # standby's estimate is followed; the flight completes.

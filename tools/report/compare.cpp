@@ -38,9 +38,29 @@ std::string string_or(const json& m, const char* key, const char* fallback) {
   return it != m.end() && it->is_string() && !it->get<std::string>().empty() ? it->get<std::string>() : fallback;
 }
 
+// The flown time over the time-optimal one (docs/optimal.md) at one model level: every lap's in
+// a circuit, else the last leg's.
+std::vector<double> optimal_ratios(const json& metrics, const std::string& level) {
+  std::vector<double> out;
+  auto ratio = [&](const json& item) {
+    if (!item.is_object() || !item.contains("optimal")) return;
+    const json& o = item["optimal"];
+    if (o.contains(level) && o[level].contains("ratio") && o[level]["ratio"].is_number()) out.push_back(o[level]["ratio"].get<double>());
+  };
+  const json laps = metric_at(metrics, "laps");
+  if (laps.is_array() && !laps.empty()) {
+    for (const auto& l : laps) ratio(l);
+  } else {
+    ratio(metric_at(metrics, "legs[-1]"));
+  }
+  return out;
+}
+
 // Values of one metric in one run: the last leg's for leg metrics, every lap's for the lap time.
 std::vector<double> run_values(const json& metrics, const std::string& metric) {
   std::vector<double> out;
+  if (metric == "optimal_ratio_point_mass") return optimal_ratios(metrics, "point-mass");
+  if (metric == "optimal_ratio_rigid_body") return optimal_ratios(metrics, "rigid-body");
   if (metric == "lap_time_s") {
     const json laps = metric_at(metrics, "laps");
     if (laps.is_array()) {
@@ -70,6 +90,8 @@ const std::vector<std::pair<std::string, std::string>>& compare_metrics() {
       {"overshoot_m", "Mean Overshoot [m]"},
       {"velocity_error_mps", "Mean Velocity Error [m/s]"},
       {"lap_time_s", "Mean Lap Time [s]"},
+      {"optimal_ratio_point_mass", "Mean Time over Optimum, point mass (a) [-]"},
+      {"optimal_ratio_rigid_body", "Mean Time over Optimum, rigid body (b) [-]"},
   };
   return m;
 }

@@ -1,11 +1,17 @@
 #include "tools/report/report.hpp"
 
+#include "common/paths.hpp"
+#include "components/guidance/flightplan_file.hpp"
+#include "components/guidance/guidance_node_params.hpp"
 #include "components/recorder/recording.hpp"
+#include "tools/optimal/gap.hpp"
 #include "tools/report/metrics.hpp"
 #include "tools/report/run_data.hpp"
+#include "vehicle/vehicle_file.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -46,9 +52,36 @@ std::vector<ExpectationResult> check_expectations(const launch::Scenario& s, con
   return out;
 }
 
+// The time-optimal references of the run's legs and laps (docs/optimal.md), from the flightplan,
+// the vehicle and the guidance's tilt limit as the scenario gives them. A run whose inputs
+// cannot be read gets the reason instead; the metrics never fail for it.
+void add_optimal_gap(json& metrics, const launch::Scenario& s) {
+  if (const char* gap = std::getenv("SWIFTLET_OPTIMAL_GAP"); gap && std::string(gap) == "off") {
+    metrics["optimal"] = {{"error", "skipped: SWIFTLET_OPTIMAL_GAP=off"}};
+    return;
+  }
+  try {
+    // The scenario's paths resolve as the launcher resolves them.
+    optimal::GapInputs in;
+    in.plan = guidance::load_flightplan(resolve_deploy_path(s.flightplan));
+    in.vehicle = vehicle::load_vehicle_file(resolve_deploy_path(s.vehicle));
+    for (const launch::ComponentSpec& c : s.components) {
+      if (c.name != "guidance") continue;
+      guidance::GuidanceNodeParams gp;
+      params::load(gp, c.params.empty() ? "" : resolve_deploy_path(c.params), c.set);
+      in.max_tilt_deg = gp.guidance.vehicle.max_tilt_deg;
+    }
+    in.cache_dir = optimal::default_cache_dir();
+    optimal::add_gap(metrics, in);
+  } catch (const std::exception& e) {
+    metrics["optimal"] = {{"error", e.what()}};
+  }
+}
+
 json metrics_for_run(const RunData& run, std::uint64_t undecodable, const launch::Scenario* s) {
   json metrics = compute_metrics(run);
   metrics["undecodable_samples"] = undecodable;
+  if (s) add_optimal_gap(metrics, *s);
   json expectations = json::array();
   bool all_held = true;
   if (s) {
