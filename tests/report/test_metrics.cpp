@@ -325,5 +325,17 @@ TEST(Expectations, MetricsForRunMarksAFailedExpectation) {
   EXPECT_EQ(metrics_for_run(run, 3, nullptr)["undecodable_samples"], 3);
 }
 
+TEST(Summary, LegsAndLapsShowTheirTimeOptimalReferences) {
+  json m;
+  m["outcome"] = "completed";
+  m["legs"] = json::array({{{"from", 0}, {"to", 1}, {"lap", 0}, {"time_of_arrival_s", 1.27}, {"arrival_by", "tolerance"},
+                            {"overshoot_m", 0.4}, {"velocity_error_mps", 2.6}, {"min_distance_m", 0.0},
+                            {"optimal", {{"kind", "rest-to-rest"},
+                                         {"point-mass", {{"time_s", 1.408}, {"ratio", 0.902}, {"status", "optimal"}}},
+                                         {"rigid-body", {{"time_s", nullptr}, {"ratio", nullptr}, {"status", "infeasible"}}}}}}});
+  const std::string text = format_summary(m);
+  EXPECT_NE(text.find(", optimum a 1.41 s (x0.90), b - (infeasible)"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace swiftlet::report

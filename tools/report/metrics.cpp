@@ -401,6 +401,23 @@ json field(const json& o, const char* key) { return o.is_object() && o.contains(
 
 std::string text_or(const json& v, const std::string& fallback) { return v.is_string() ? v.get<std::string>() : fallback; }
 
+// ", optimum a 1.41 s (x0.90), b 1.50 s (x0.85)": the time-optimal references of a leg or a
+// lap (docs/optimal.md) and the flown time over each; "" without them.
+std::string optimum_text(const json& item) {
+  const json o = field(item, "optimal");
+  if (!o.is_object()) return "";
+  std::string text;
+  for (const auto& [level, tag] : {std::pair<const char*, const char*>{"point-mass", "a"}, {"rigid-body", "b"}}) {
+    const json e = field(o, level);
+    if (!e.is_object()) continue;
+    text += text.empty() ? ", optimum " : ", ";
+    text += std::string(tag) + " " + format_value(field(e, "time_s"), 2, "s");
+    if (field(e, "ratio").is_number()) text += " (x" + format_value(field(e, "ratio"), 2, "") + ")";
+    if (!field(e, "time_s").is_number()) text += " (" + text_or(field(e, "status"), "no status") + ")";
+  }
+  return text;
+}
+
 std::string leg_line(const json& leg) {
   std::ostringstream out;
   const json from = field(leg, "from");
@@ -419,7 +436,7 @@ std::string leg_line(const json& leg) {
   if (by == "guidance") out << " (reached, " << format_value(field(leg, "arrival_distance_m"), 2, "m") << " off)";
   out << ", overshoot " << format_value(field(leg, "overshoot_m"), 2, "m") << ", velocity error "
       << format_value(field(leg, "velocity_error_mps"), 2, "m/s") << ", closest "
-      << format_value(field(leg, "min_distance_m"), 2, "m");
+      << format_value(field(leg, "min_distance_m"), 2, "m") << optimum_text(leg);
   return out.str() + "\n";
 }
 
@@ -478,7 +495,7 @@ std::string format_summary(const json& m) {
       if (mins.is_array()) {
         for (const auto& d : mins) list += (list.empty() ? "" : " ") + format_value(d, 2, "");
       }
-      out << list << " m\n";
+      out << list << " m" << optimum_text(l) << "\n";
     }
   } else {
     out << "  no finished lap\n";
