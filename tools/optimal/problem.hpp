@@ -1,7 +1,7 @@
 #pragma once
 // A minimum-time problem for `swiftlet optimal` and its solution: the waypoints to pass in order,
 // what is fixed at the ends, the model level, and the sampled optimal trajectory with the
-// solver's verdict. Solved by tools/optimal/solve.hpp.
+// solver's verdict. solve() (tools/optimal/solve.cpp) solves it.
 
 #include <Eigen/Core>
 
