@@ -12,8 +12,8 @@ add_library(swiftlet_report STATIC
   report/build_report.cpp
   report/csv_export.cpp
   report/compare.cpp)
-target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs nlohmann_json::nlohmann_json Eigen3::Eigen
-  swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs swiftlet_optimal nlohmann_json::nlohmann_json Eigen3::Eigen
+  swiftlet_root_include PRIVATE swiftlet_common swiftlet_warnings)
 
 # Scenarios and the launcher.
 add_library(swiftlet_launch STATIC
@@ -43,11 +43,15 @@ target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim_harness swiftlet_g
 add_library(swiftlet_recorded_transitions STATIC recorded_transitions.cpp)
 target_link_libraries(swiftlet_recorded_transitions PUBLIC swiftlet_sim_flight swiftlet_report PRIVATE swiftlet_warnings)
 
+add_subdirectory(optimal)
+
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp
-  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
+  report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp
+  optimal_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
-target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_recorded_transitions swiftlet_common swiftlet_sim
-  swiftlet_guidance swiftlet_warnings)
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_recorded_transitions
+  swiftlet_common swiftlet_sim swiftlet_guidance swiftlet_optimal swiftlet_mission nlohmann_json::nlohmann_json
+  swiftlet_warnings)
 
 # The topic tools: `swiftlet topic list|hz|delay|echo` on a running launch.
 add_library(swiftlet_topic STATIC topic/topic_types.cpp topic/echo_yaml.cpp topic/qos_profile.cpp topic/monitor.cpp
