@@ -1,3 +1,4 @@
+add_subdirectory(plant)
 add_subdirectory(attitude)
 add_subdirectory(guidance)
 add_subdirectory(mocap)

@@ -3,5 +3,3 @@ add_library(swiftlet_sim STATIC
   plant.cpp
   imu.cpp)
 target_link_libraries(swiftlet_sim PUBLIC swiftlet_vehicle Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
-
-swiftlet_component(plant TARGET swiftlet_plant SOURCES plant_node.cpp LIBS swiftlet_sim)

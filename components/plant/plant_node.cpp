@@ -7,7 +7,7 @@
 #include "common/paths.hpp"
 #include "sim/imu.hpp"
 #include "sim/plant.hpp"
-#include "sim/plant_node_params.hpp"
+#include "components/plant/plant_node_params.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 #include <cmath>

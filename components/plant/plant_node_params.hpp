@@ -1,4 +1,6 @@
 #pragma once
+// The plant process's parameters (components/plant/plant_node.cpp) with their ranges and units;
+// the plant library (sim/) never sees them. No DDS.
 #include "sim/imu.hpp"
 #include "vehicle/vehicle.hpp"
 
