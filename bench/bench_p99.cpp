@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     ctrl.reset(Eigen::Vector4d::Constant(vp.hover_rotor_speed_radps()));
     attitude::AttitudeSetpoint sp;
     sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
-    sp.thrust_N = vp.weight_N();
+    sp.thrust_n = vp.weight_n();
     const Eigen::Quaterniond q_WB(Eigen::AngleAxisd(0.1, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()));
     Eigen::Vector3d gyro(0.1, -0.2, 0.05);
     out["IndiUpdate"] = time_calls(n, [&] {

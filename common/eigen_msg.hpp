@@ -35,14 +35,6 @@ std::array<double, N> nan_array() {
   return a;
 }
 
-/// Roll, pitch, yaw (ZYX Euler, rad) of a body-to-world quaternion.
-inline Eigen::Vector3d euler_zyx(const Eigen::Quaterniond& q) {
-  const double roll = std::atan2(2.0 * (q.w() * q.x() + q.y() * q.z()), 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
-  const double pitch = std::asin(std::clamp(2.0 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
-  const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  return {roll, pitch, yaw};
-}
-
 /// A wire quaternion is usable when finite and of unit norm within tol.
 inline bool is_unit_quaternion(const std::array<double, 4>& q, double tol = 1e-3) {
   if (!all_finite(q)) return false;

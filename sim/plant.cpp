@@ -51,7 +51,7 @@ void Plant::set_disturbance(const Eigen::Vector3d& f_W_N, const Eigen::Vector3d&
   tau_dist_B_ = tau_B_Nm.allFinite() ? tau_B_Nm : Eigen::Vector3d::Zero();
 }
 
-double Plant::thrust_N() const {
+double Plant::thrust_n() const {
   return params_.rotor_thrust_coefficient * state_.rotor_speed_radps.squaredNorm();
 }
 
@@ -152,8 +152,8 @@ void Plant::resolve_contact() {
   }
   state_.p_WB.z() = 0.0;
   // Net vertical force on the legs (down positive): the ground pushes back only while it is >= 0.
-  const double thrust_z_W = (state_.q_WB * Eigen::Vector3d(0.0, 0.0, -thrust_N())).z();
-  const bool pressed = thrust_z_W + params_.weight_N() >= 0.0;
+  const double thrust_z_W = (state_.q_WB * Eigen::Vector3d(0.0, 0.0, -thrust_n())).z();
+  const bool pressed = thrust_z_W + params_.weight_n() >= 0.0;
   if (pressed) {
     // Legs on a flat floor: no sinking, bouncing, sliding or tipping.
     state_.v_WB_W.setZero();

@@ -42,7 +42,7 @@ class Plant {
   /// Angular acceleration of the body at the current state, rad/s^2, body FRD.
   const Eigen::Vector3d& wdot_WB_B() const { return wdot_WB_B_; }
   /// Collective thrust of the rotors at the current state, N (along -z_B).
-  double thrust_N() const;
+  double thrust_n() const;
   bool on_ground() const { return on_ground_; }
   /// Speed |v_WB_W| at the last touchdown, m/s; 0 until the first one.
   double last_touchdown_speed_mps() const { return last_touchdown_speed_mps_; }

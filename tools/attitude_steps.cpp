@@ -2,6 +2,7 @@
 
 #include "common/eigen_msg.hpp"
 #include "common/params.hpp"
+#include "common/rotations.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -16,11 +17,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-Eigen::Quaterniond from_euler(double roll, double pitch, double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
 
 double read_number(const YAML::Node& n, const std::string& key, double min, double max, double fallback,
                    const std::string& where) {
@@ -75,7 +71,7 @@ Eigen::Quaterniond StepSequence::q_WB_desired(double t_s) const {
   const int i = step_at(t_s);
   if (i < 0 || i >= static_cast<int>(steps.size())) return Eigen::Quaterniond::Identity();
   const auto& s = steps[static_cast<std::size_t>(i)];
-  return from_euler(s.roll_rad, s.pitch_rad, s.yaw_rad);
+  return quaternion_from_rpy(s.roll_rad, s.pitch_rad, s.yaw_rad);
 }
 
 double StepSequence::z_ref(double t_s) const {
@@ -122,14 +118,14 @@ StepSequence load_sequence(const std::string& path) {
   return seq;
 }
 
-double altitude_hold_thrust_N(double mass_kg, double gravity_mps2, double max_thrust_N, double z_m, double vz_mps,
+double altitude_hold_thrust_n(double mass_kg, double gravity_mps2, double max_thrust_n, double z_m, double vz_mps,
                               double z_ref_m, const Eigen::Quaterniond& q_WB) {
   constexpr double kP = 6.0;   // 1/s^2
   constexpr double kD = 4.0;   // 1/s
   const double a_up = gravity_mps2 + kP * (z_m - z_ref_m) + kD * vz_mps;
   // Thrust along -z_B; only its world-vertical part holds altitude.
   const double cos_tilt = std::max(0.3, (q_WB * Eigen::Vector3d::UnitZ()).z());
-  return std::clamp(mass_kg * a_up / cos_tilt, 0.1 * mass_kg * gravity_mps2, 0.9 * max_thrust_N);
+  return std::clamp(mass_kg * a_up / cos_tilt, 0.1 * mass_kg * gravity_mps2, 0.9 * max_thrust_n);
 }
 
 Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, const Eigen::Vector3d& p_WB,
@@ -139,14 +135,14 @@ Eigen::Quaterniond position_hold_attitude(const Eigen::Quaterniond& q_sequence, 
   constexpr double kD = 2.0;  // 1/s
   constexpr double kMaxTilt = 10.0 * kDeg;
   const Eigen::Vector2d a = kP * (p_hold_W - p_WB).head<2>() - kD * v_WB_W.head<2>();
-  const Eigen::Vector3d rpy = euler_zyx(q_sequence);
+  const Eigen::Vector3d rpy = rpy_from_quaternion(q_sequence);
   // Small-angle inversion in the heading frame: pitch down (negative) accelerates forward.
   const double c = std::cos(rpy.z()), s = std::sin(rpy.z());
   const double a_fwd = c * a.x() + s * a.y();
   const double a_right = -s * a.x() + c * a.y();
   const double pitch = rpy.y() + std::clamp(-std::atan2(a_fwd, gravity_mps2), -kMaxTilt, kMaxTilt);
   const double roll = rpy.x() + std::clamp(std::atan2(a_right, gravity_mps2), -kMaxTilt, kMaxTilt);
-  return from_euler(roll, pitch, rpy.z());
+  return quaternion_from_rpy(roll, pitch, rpy.z());
 }
 
 StepTracker::StepTracker(const StepSequence& seq) : seq_(seq), per_step_(seq.steps.size()) {}
@@ -164,7 +160,7 @@ std::vector<StepResult> StepTracker::results() const {
   for (std::size_t i = 0; i < seq_.steps.size(); ++i) {
     const AttitudeStep& s = seq_.steps[i];
     const Eigen::Vector3d target(s.roll_rad, s.pitch_rad, s.yaw_rad);
-    const Eigen::Quaterniond q_d = from_euler(s.roll_rad, s.pitch_rad, s.yaw_rad);
+    const Eigen::Quaterniond q_d = quaternion_from_rpy(s.roll_rad, s.pitch_rad, s.yaw_rad);
     StepResult r;
     r.name = s.name;
     r.limit_deg = s.max_error_rad ? std::optional<double>(*s.max_error_rad / kDeg) : std::nullopt;
@@ -189,7 +185,7 @@ std::vector<StepResult> StepTracker::results() const {
       const double dir = target[axis] > previous[axis] ? 1.0 : -1.0;
       double peak = 0.0;
       for (const auto& m : per_step_[i]) {
-        const double progress = dir * (euler_zyx(m.q_WB)[axis] - previous[axis]) / change;
+        const double progress = dir * (rpy_from_quaternion(m.q_WB)[axis] - previous[axis]) / change;
         if (std::isnan(r.rise_time_s) && progress >= 0.9) r.rise_time_s = m.t_s - start;
         peak = std::max(peak, progress);
       }

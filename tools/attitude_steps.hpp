@@ -41,7 +41,7 @@ struct StepSequence {
 StepSequence load_sequence(const std::string& path);
 
 /// Collective thrust (N) that holds z_ref with a PD loop and tilt compensation W/(cos roll cos pitch).
-double altitude_hold_thrust_N(double mass_kg, double gravity_mps2, double max_thrust_N, double z_m, double vz_mps,
+double altitude_hold_thrust_n(double mass_kg, double gravity_mps2, double max_thrust_n, double z_m, double vz_mps,
                               double z_ref_m, const Eigen::Quaterniond& q_WB);
 
 /// The sequence's attitude tilted by a horizontal position hold toward p_hold_W (PD, 10 deg limit).

@@ -200,7 +200,7 @@ int run_demo(const DemoOptions& options) {
     msg::AttitudeSetpoint sp;
     sp.stamp_ns(static_cast<std::uint64_t>(now));
     sp.q_WB(to_array(q_d));
-    sp.thrust_n(altitude_hold_thrust_N(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_N(),
+    sp.thrust_n(altitude_hold_thrust_n(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_n(),
                                        p_WB.z(), v_WB_W.z(), seq.z_ref(t), q_WB));
     sp.w_WB_B_ff(nan_array<3>());
     sp.source("demo-steps");

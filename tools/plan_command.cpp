@@ -59,7 +59,7 @@ void run(const PlanOptions& o) {
   if (std::isfinite(o.mass)) v.mass_kg = o.mass;
   if (std::isfinite(o.cd)) v.drag_coefficient_kgps = o.cd;
   if (std::isfinite(o.max_tilt_deg)) v.max_tilt_deg = o.max_tilt_deg;
-  v.max_thrust_to_weight = vehicle.max_collective_thrust_N() / v.weight_n();
+  v.max_thrust_to_weight = vehicle.max_collective_thrust_n() / v.weight_n();
   if (!(v.mass_kg > 0.0 && v.drag_coefficient_kgps > 0.0 && v.max_tilt_deg > 0.0 && v.max_tilt_deg < 89.0)) {
     throw std::runtime_error(o.vehicle + " (with command-line overrides): --mass and --cd must be > 0, --max-tilt-deg in (0, 89)");
   }

@@ -1,19 +1,12 @@
 #include "tools/sim_flight.hpp"
 
+#include "common/rotations.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 namespace swiftlet::tools {
-namespace {
-
-Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
-
-}  // namespace
-
 SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double max_tilt_deg,
                                        const std::string& controller) {
   SimFlightConfig c;
@@ -36,7 +29,7 @@ SimFlight::SimFlight(const SimFlightConfig& config)
       guidance_(guidance::make_controller(config.guidance)) {
   sim::PlantState s;
   s.p_WB = config.p_start_WB;
-  s.q_WB = euler_zyx(config.yaw_start_rad, 0.0, 0.0);
+  s.q_WB = quaternion_from_rpy(0.0, 0.0, config.yaw_start_rad);
   s.rotor_speed_radps.setConstant(config.vehicle.hover_rotor_speed_radps());
   plant_.reset(s);
   indi_.reset(s.rotor_speed_radps);
@@ -56,8 +49,8 @@ FlightSample SimFlight::step(const guidance::Target& target) {
   out.command = guidance_->update(gs, target, out.t_s);
 
   attitude::AttitudeSetpoint sp;
-  sp.q_sp_WB = euler_zyx(out.command.yaw_rad, out.command.pitch_rad, out.command.roll_rad);
-  sp.thrust_N = out.command.thrust_n;
+  sp.q_sp_WB = quaternion_from_rpy(out.command.roll_rad, out.command.pitch_rad, out.command.yaw_rad);
+  sp.thrust_n = out.command.thrust_n;
   const sim::ImuSample imu = imu_.sample(plant_, dt);
   const attitude::IndiOutput cmd = indi_.update(sp, imu.w_WB_B, x.q_WB, dt);
   const int n = std::max(config_.plant_substeps, 1);

@@ -69,10 +69,10 @@ std::string VehicleParams::validate() const {
     return "keys 'rotor_thrust_coefficient', 'rotor_speed_max_radps', 'mass_kg': max thrust-to-weight " + str(tw) +
            " leaves no margin to steer; allowed: 4 k w_max^2 >= 1.2 m g";
   }
-  if (4.0 * rotor_thrust_coefficient * rotor_speed_min_radps * rotor_speed_min_radps >= weight_N()) {
+  if (4.0 * rotor_thrust_coefficient * rotor_speed_min_radps * rotor_speed_min_radps >= weight_n()) {
     return "key 'rotor_speed_min_radps': idle thrust of four rotors (" +
            str(4.0 * rotor_thrust_coefficient * rotor_speed_min_radps * rotor_speed_min_radps) +
-           " N) must stay below the weight (" + str(weight_N()) + " N)";
+           " N) must stay below the weight (" + str(weight_n()) + " N)";
   }
   if (max_tilt_rad() > max_level_tilt_rad()) {
     return "key 'max_tilt_deg': " + str(max_tilt_deg) + " deg cannot be held at constant altitude with max thrust-to-weight " +
@@ -108,10 +108,10 @@ double VehicleParams::max_roll_pitch_rate_radps() const { return max_roll_pitch_
 double VehicleParams::max_yaw_rate_radps() const { return max_yaw_rate_degps * kDegToRad; }
 
 double VehicleParams::hover_rotor_speed_radps() const {
-  return std::sqrt(weight_N() / (4.0 * rotor_thrust_coefficient));
+  return std::sqrt(weight_n() / (4.0 * rotor_thrust_coefficient));
 }
 
-double VehicleParams::max_collective_thrust_N() const {
+double VehicleParams::max_collective_thrust_n() const {
   return 4.0 * rotor_thrust_coefficient * rotor_speed_max_radps * rotor_speed_max_radps;
 }
 
@@ -159,8 +159,8 @@ Eigen::Vector4d VehicleParams::indi_g2_yaw() const {
   return -rotor_spin * (rotor_inertia_kgm2 / inertia_kgm2.z());
 }
 
-Eigen::Vector4d VehicleParams::rotor_speeds_for(double thrust_N, const Eigen::Vector3d& torque_B_Nm) const {
-  const Eigen::Vector4d wrench(thrust_N, torque_B_Nm.x(), torque_B_Nm.y(), torque_B_Nm.z());
+Eigen::Vector4d VehicleParams::rotor_speeds_for(double thrust_n, const Eigen::Vector3d& torque_B_Nm) const {
+  const Eigen::Vector4d wrench(thrust_n, torque_B_Nm.x(), torque_B_Nm.y(), torque_B_Nm.z());
   const Eigen::Vector4d thrusts = effectiveness().inverse() * wrench;
   Eigen::Vector4d w;
   for (int i = 0; i < 4; ++i) {

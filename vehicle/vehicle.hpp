@@ -75,12 +75,12 @@ struct VehicleParams {
   double max_tilt_rad() const;
   double max_roll_pitch_rate_radps() const;
   double max_yaw_rate_radps() const;
-  double weight_N() const { return mass_kg * gravity_mps2; }
+  double weight_n() const { return mass_kg * gravity_mps2; }
   /// w_h = sqrt(m g / (4 k)), rad/s: equal speeds, which the balanced layout validate() demands.
   double hover_rotor_speed_radps() const;
   /// 4 k w_max^2, N.
-  double max_collective_thrust_N() const;
-  double max_thrust_to_weight() const { return max_collective_thrust_N() / weight_N(); }
+  double max_collective_thrust_n() const;
+  double max_thrust_to_weight() const { return max_collective_thrust_n() / weight_n(); }
   /// acos(m g / T_max), rad: beyond it full thrust cannot hold altitude.
   double max_level_tilt_rad() const;
   /// Position of rotor i (0..3) relative to the centre of mass, body FRD, m.
@@ -95,7 +95,7 @@ struct VehicleParams {
   Eigen::Vector4d indi_g2_yaw() const;
   /// Rotor speeds (rad/s) that produce this collective thrust (N) and body torque (N m, FRD) at steady
   /// state, each clamped to [speed_min, speed_max].
-  Eigen::Vector4d rotor_speeds_for(double thrust_N, const Eigen::Vector3d& torque_B_Nm) const;
+  Eigen::Vector4d rotor_speeds_for(double thrust_n, const Eigen::Vector3d& torque_B_Nm) const;
 };
 
 /// Deliberate model error: what a controller or estimator believes, as a factor on the truth of

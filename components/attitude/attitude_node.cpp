@@ -98,7 +98,7 @@ class AttitudeNode {
   }
 
   void take_setpoints(std::int64_t now_ns) {
-    const double max_thrust = vehicle_.max_collective_thrust_N();
+    const double max_thrust = vehicle_.max_collective_thrust_n();
     setpoint_sub_->drain([&](const msg::AttitudeSetpoint& s) {
       if (!all_finite(s.q_WB()) || !std::isfinite(s.thrust_n())) {
         ctx_.node.drops().add(topics::kAttitudeSetpoint, "nan");
@@ -120,7 +120,7 @@ class AttitudeNode {
     const auto& heard = arbiter_.heard(*owner);
     const msg::AttitudeSetpoint& s = heard.sample;
     setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
-    setpoint_.thrust_N = s.thrust_n();
+    setpoint_.thrust_n = s.thrust_n();
     setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
     setpoint_origin_ns_ = s.origin_ns();
     last_setpoint_ns_ = heard.t_ns;
@@ -176,7 +176,7 @@ class AttitudeNode {
       AttitudeSetpoint sp = setpoint_;
       if (stale) {
         const double cos_tilt = (q_WB * Eigen::Vector3d::UnitZ()).z();
-        sp = level_hover_setpoint(q_WB, failsafe_thrust_N(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
+        sp = level_hover_setpoint(q_WB, failsafe_thrust_n(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
                                                            vz_mps_, cos_tilt, vehicle_.drag_coefficient_kgps));
       }
       const Eigen::Vector3d w = to_eigen(imu->w_WB_B());

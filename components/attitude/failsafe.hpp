@@ -26,7 +26,7 @@ struct FailsafeParams {
 /// drag_coefficient_kgps the vehicle's linear drag (F = -Cd v), whose vertical part the descent
 /// thrust cancels so that the descent-speed error decays at vertical_gain_per_s and the descent
 /// settles at descent_rate_mps rather than below it.
-inline double failsafe_thrust_N(const FailsafeParams& p, double stale_s, double mass_kg, double gravity_mps2,
+inline double failsafe_thrust_n(const FailsafeParams& p, double stale_s, double mass_kg, double gravity_mps2,
                                 double vz_mps, double cos_tilt, double drag_coefficient_kgps) {
   const double c = std::max(cos_tilt, 0.5);
   if (stale_s < p.descend_after_s || !std::isfinite(vz_mps)) return mass_kg * gravity_mps2 / c;

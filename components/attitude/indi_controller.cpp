@@ -33,11 +33,11 @@ double spread(const Eigen::Vector4d& u) { return u.maxCoeff() - u.minCoeff(); }
 
 }  // namespace
 
-AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hover_thrust_N) {
+AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hover_thrust_n) {
   AttitudeSetpoint sp;
   const double yaw = usable(q_WB) ? heading_rad(q_WB.normalized()) : 0.0;
   sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  sp.thrust_N = hover_thrust_N;
+  sp.thrust_n = hover_thrust_n;
   return sp;
 }
 
@@ -66,7 +66,7 @@ void IndiController::reset(const Eigen::Vector4d& rotor_speed_radps) {
 
 bool IndiController::inputs_usable(const AttitudeSetpoint& setpoint, const Eigen::Vector3d& gyro_w_WB_B,
                                    const Eigen::Quaterniond& q_WB) {
-  if (usable(setpoint.q_sp_WB) && std::isfinite(setpoint.thrust_N) && setpoint.w_ff_WB_B.allFinite() &&
+  if (usable(setpoint.q_sp_WB) && std::isfinite(setpoint.thrust_n) && setpoint.w_ff_WB_B.allFinite() &&
       gyro_w_WB_B.allFinite() && usable(q_WB)) {
     return true;
   }
@@ -129,7 +129,7 @@ IndiOutput IndiController::solve(const AttitudeSetpoint& setpoint, const Eigen::
 
   // Incremental inversion. The thrust row is linearised no lower than a fifth of full speed so
   // that B stays invertible with the rotors (nearly) stopped.
-  const double thrust_sp = std::clamp(setpoint.thrust_N, 0.0, 4.0 * k * u_max * u_max);
+  const double thrust_sp = std::clamp(setpoint.thrust_n, 0.0, 4.0 * k * u_max * u_max);
   Eigen::Matrix4d B;
   B.topRows<3>() = g1_;
   B.row(2) += g2_yaw_.transpose() / dt;

@@ -23,7 +23,7 @@ namespace swiftlet::attitude {
 
 struct AttitudeSetpoint {
   Eigen::Quaterniond q_sp_WB{Eigen::Quaterniond::Identity()};  // desired attitude, body FRD -> world NED
-  double thrust_N = 0.0;                                       // N, collective thrust along -z_B
+  double thrust_n = 0.0;                                       // N, collective thrust along -z_B
   Eigen::Vector3d w_ff_WB_B{Eigen::Vector3d::Zero()};          // rad/s, body-rate feedforward, body FRD
 };
 
@@ -43,7 +43,7 @@ struct IndiOutput {
 
 /// Level attitude with the heading of q_WB and the given collective thrust (N): what the
 /// attitude node flies when its setpoints go stale.
-AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hover_thrust_N);
+AttitudeSetpoint level_hover_setpoint(const Eigen::Quaterniond& q_WB, double hover_thrust_n);
 
 class IndiController {
  public:

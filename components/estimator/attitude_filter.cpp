@@ -1,5 +1,7 @@
 #include "components/estimator/attitude_filter.hpp"
 
+#include "common/rotations.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,8 +24,7 @@ void AttitudeFilter::initialize(const Eigen::Vector3d& f_B, double yaw_rad) {
     roll = std::atan2(-f_B.y(), -f_B.z());
     pitch = std::atan2(f_B.x(), std::hypot(f_B.y(), f_B.z()));
   }
-  q_WB_ = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+  q_WB_ = quaternion_from_rpy(roll, pitch, yaw_rad);
   bias_B_.setZero();
   w_WB_B_.setZero();
 }

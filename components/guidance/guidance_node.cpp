@@ -6,6 +6,7 @@
 #include "common/eigen_msg.hpp"
 #include "common/ownership_arbiter.hpp"
 #include "common/paths.hpp"
+#include "common/rotations.hpp"
 #include "common/time.hpp"
 #include "components/guidance/controller.hpp"
 #include "components/guidance/flightplan_file.hpp"
@@ -266,9 +267,7 @@ class GuidanceNode {
     }
     const auto solve_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_start);
 
-    const Eigen::Quaterniond q_sp = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(out.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(out.roll_rad, Eigen::Vector3d::UnitX());
+    const Eigen::Quaterniond q_sp = quaternion_from_rpy(out.roll_rad, out.pitch_rad, out.yaw_rad);
     msg::AttitudeSetpoint sp;
     sp.vehicle_id(static_cast<std::uint32_t>(p_.vehicle_id));
     sp.stamp_ns(static_cast<std::uint64_t>(now_ns));

@@ -42,7 +42,7 @@ struct VehicleParams {
     mass_kg = v.mass_kg * scale.mass_scale;
     drag_coefficient_kgps = v.drag_coefficient_kgps * scale.drag_scale;
     gravity_mps2 = v.gravity_mps2;
-    max_thrust_to_weight = v.max_collective_thrust_N() / weight_n();
+    max_thrust_to_weight = v.max_collective_thrust_n() / weight_n();
     if (max_tilt_deg == 0.0) max_tilt_deg = v.max_tilt_deg;
     return {};
   }

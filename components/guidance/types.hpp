@@ -2,6 +2,8 @@
 // What the guidance controllers read and write: GuidanceState in, Target in, GuidanceOutput
 // (attitude setpoint, collective thrust and the status the thesis plots) out.
 
+#include "common/rotations.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -53,10 +55,10 @@ struct GuidanceState {
     GuidanceState s;
     s.p_WB = p_WB;
     s.v_WB_W = v_WB_W;
-    const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
-    s.roll_rad = std::atan2(R(2, 1), R(2, 2));
-    s.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-    s.yaw_rad = std::atan2(R(1, 0), R(0, 0));
+    const Eigen::Vector3d rpy = rpy_from_quaternion(q_WB);
+    s.roll_rad = rpy.x();
+    s.pitch_rad = rpy.y();
+    s.yaw_rad = rpy.z();
     return s;
   }
   bool finite() const {

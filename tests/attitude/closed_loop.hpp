@@ -2,6 +2,7 @@
 // In-process loop for the attitude tests: plant (RK4, 2048 Hz) <- INDI (512 Hz) <- noisy IMU.
 // Everything runs on simulated time; the attitude fed back is the true one.
 
+#include "common/rotations.hpp"
 #include "components/attitude/indi_controller.hpp"
 #include "sim/imu.hpp"
 #include "sim/plant.hpp"
@@ -16,17 +17,6 @@ namespace swiftlet::attitude::testing {
 
 inline constexpr double kControlDt = 1.0 / 512.0;  // s
 inline constexpr int kPlantSubsteps = 4;             // plant at 2048 Hz
-
-inline Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
-
-/// ZYX Euler angles (roll, pitch, yaw), rad.
-inline Eigen::Vector3d euler_rpy(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
-}
 
 /// Gains of the default IndiParams, with G1 and G2 scaled by `effectiveness_scale`.
 inline IndiParams scaled_params(double effectiveness_scale) {
@@ -64,7 +54,7 @@ class ClosedLoop {
       const IndiOutput out = ctrl_.update(setpoint(t), imu.w_WB_B, plant_.state().q_WB, kControlDt);
       for (int k = 0; k < kPlantSubsteps; ++k) plant_.step(kControlDt / kPlantSubsteps, out.rotor_speed_cmd_radps);
       tr.t_s.push_back(t + kControlDt);
-      tr.rpy.push_back(euler_rpy(plant_.state().q_WB));
+      tr.rpy.push_back(rpy_from_quaternion(plant_.state().q_WB));
       tr.q_WB.push_back(plant_.state().q_WB);
       tr.status.push_back(out.status);
     }

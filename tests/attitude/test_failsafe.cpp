@@ -30,20 +30,20 @@ TEST(Failsafe, HoverThrustBeforeTheDescent) {
   const FailsafeParams p;
   // m g = 0.452 * 9.81 = 4.43412 N; tilted, the vertical part of the thrust stays m g.
   for (double stale_s : {0.0, 0.5, 0.999}) {
-    EXPECT_NEAR(failsafe_thrust_N(p, stale_s, kMass, kG, 0.3, 1.0, kCd), 4.43412, 1e-12) << stale_s;
-    EXPECT_NEAR(failsafe_thrust_N(p, stale_s, kMass, kG, -0.3, 0.8, kCd), 4.43412 / 0.8, 1e-12) << stale_s;
+    EXPECT_NEAR(failsafe_thrust_n(p, stale_s, kMass, kG, 0.3, 1.0, kCd), 4.43412, 1e-12) << stale_s;
+    EXPECT_NEAR(failsafe_thrust_n(p, stale_s, kMass, kG, -0.3, 0.8, kCd), 4.43412 / 0.8, 1e-12) << stale_s;
   }
   // Beyond 60 deg the tilt compensation is capped at 1 / cos 60 deg = 2.
-  EXPECT_NEAR(failsafe_thrust_N(p, 0.0, kMass, kG, 0.0, 0.1, kCd), 2.0 * 4.43412, 1e-12);
+  EXPECT_NEAR(failsafe_thrust_n(p, 0.0, kMass, kG, 0.0, 0.1, kCd), 2.0 * 4.43412, 1e-12);
   // Without a vertical speed the descent cannot be controlled: hover thrust also after 1 s.
-  EXPECT_NEAR(failsafe_thrust_N(p, 5.0, kMass, kG, std::nan(""), 1.0, kCd), 4.43412, 1e-12);
+  EXPECT_NEAR(failsafe_thrust_n(p, 5.0, kMass, kG, std::nan(""), 1.0, kCd), 4.43412, 1e-12);
 }
 
 TEST(Failsafe, DescentThrustIsBounded) {
   const FailsafeParams p;
   // Falling fast: at most 1.5 m g; climbing fast: at least 0.3 m g.
-  EXPECT_NEAR(failsafe_thrust_N(p, 2.0, kMass, kG, 20.0, 1.0, kCd), 1.5 * 4.43412, 1e-12);
-  EXPECT_NEAR(failsafe_thrust_N(p, 2.0, kMass, kG, -20.0, 1.0, kCd), 0.3 * 4.43412, 1e-12);
+  EXPECT_NEAR(failsafe_thrust_n(p, 2.0, kMass, kG, 20.0, 1.0, kCd), 1.5 * 4.43412, 1e-12);
+  EXPECT_NEAR(failsafe_thrust_n(p, 2.0, kMass, kG, -20.0, 1.0, kCd), 0.3 * 4.43412, 1e-12);
 }
 
 // Vertical point mass under the failsafe thrust, level: m vz' = m g - T - Cd vz (NED, + down),
@@ -52,7 +52,7 @@ double descend(const FailsafeParams& p, double vz, double duration_s, double sta
   const double h = 1e-3;
   const int n = static_cast<int>(std::lround(duration_s / h));
   auto f = [&](double t, double v) {
-    return kG - failsafe_thrust_N(p, stale_start_s + t, kMass, kG, v, 1.0, kCd) / kMass - (kCd / kMass) * v;
+    return kG - failsafe_thrust_n(p, stale_start_s + t, kMass, kG, v, 1.0, kCd) / kMass - (kCd / kMass) * v;
   };
   for (int i = 0; i < n; ++i) {
     const double t = i * h;
@@ -100,7 +100,7 @@ struct FailsafeFlight {
       const sim::PlantState& s = loop.plant().state();
       const double cos_tilt = (s.q_WB * Eigen::Vector3d::UnitZ()).z();
       const sim::VehicleParams& v = loop.vehicle();
-      return level_hover_setpoint(s.q_WB, failsafe_thrust_N(fp, t0 + t, v.mass_kg, v.gravity_mps2, s.v_WB_W.z(),
+      return level_hover_setpoint(s.q_WB, failsafe_thrust_n(fp, t0 + t, v.mass_kg, v.gravity_mps2, s.v_WB_W.z(),
                                                             cos_tilt, v.drag_coefficient_kgps));
     });
   }
@@ -110,7 +110,7 @@ TEST(Failsafe, OnThePlantLevelsHoversThenDescendsAtTheRateToTouchdown) {
   sim::PlantState start;
   start.p_WB = Eigen::Vector3d(0.0, 0.0, -3.0);
   start.v_WB_W = Eigen::Vector3d(1.0, -0.5, 0.0);
-  start.q_WB = testing::euler_zyx(0.4, -0.15, 0.2);  // 0.4 rad heading, 9 / 11 deg tilt
+  start.q_WB = quaternion_from_rpy(0.2, -0.15, 0.4);  // 0.4 rad heading, 9 / 11 deg tilt
   FailsafeFlight f(start);
 
   // Level within the hover second, at the heading it had, and not sinking.

@@ -10,15 +10,14 @@ namespace swiftlet::attitude {
 namespace {
 
 using testing::ClosedLoop;
-using testing::euler_zyx;
 using testing::scaled_params;
 using testing::step_metrics;
 constexpr double kDeg = M_PI / 180.0;
 
-AttitudeSetpoint attitude(double yaw, double pitch, double roll, double thrust_N) {
+AttitudeSetpoint attitude(double yaw, double pitch, double roll, double thrust_n) {
   AttitudeSetpoint sp;
-  sp.q_sp_WB = euler_zyx(yaw, pitch, roll);
-  sp.thrust_N = thrust_N;
+  sp.q_sp_WB = quaternion_from_rpy(roll, pitch, yaw);
+  sp.thrust_n = thrust_n;
   return sp;
 }
 
@@ -29,7 +28,7 @@ void report(const char* name, const testing::StepMetrics& m) {
 
 testing::StepMetrics roll_step(const IndiParams& ip, double thrust_scale = 1.0, std::uint64_t seed = 42) {
   ClosedLoop loop(ip, sim::VehicleParams{}, seed);
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   loop.run(0.2, [&](double) { return attitude(0.0, 0.0, 0.0, W); });
   const auto tr = loop.run(1.0, [&](double) { return attitude(0.0, 0.0, 30.0 * kDeg, thrust_scale * W); });
   // Pitch and yaw stay put while rolling.
@@ -65,7 +64,7 @@ TEST(IndiClosedLoop, ConvergesWithEffectivenessMisSetByThirtyPercent) {
 
 TEST(IndiClosedLoop, PitchStepTracks) {
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   const auto tr = loop.run(1.0, [&](double) { return attitude(0.0, -20.0 * kDeg, 0.0, W); });
   const auto m = step_metrics(tr, 1, 0.0, -20.0 * kDeg);
   report("pitch -20 deg", m);
@@ -76,7 +75,7 @@ TEST(IndiClosedLoop, PitchStepTracks) {
 
 TEST(IndiClosedLoop, YawStepTracksWithinItsRateLimit) {
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   const auto tr = loop.run(2.0, [&](double) { return attitude(90.0 * kDeg, 0.0, 0.0, W); });
   const auto m = step_metrics(tr, 2, 0.0, 90.0 * kDeg);
   report("yaw 90 deg", m);
@@ -92,7 +91,7 @@ TEST(IndiClosedLoop, YawStepTracksWithinItsRateLimit) {
 
 TEST(IndiClosedLoop, HoldsHoverAltitudeAndAttitude) {
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   const auto tr = loop.run(3.0, [&](double) { return attitude(0.0, 0.0, 0.0, W); });
   for (const auto& rpy : tr.rpy) EXPECT_LT(rpy.norm(), 0.5 * kDeg);
   EXPECT_NEAR(loop.plant().state().v_WB_W.z(), 0.0, 0.05);
@@ -102,7 +101,7 @@ TEST(IndiClosedLoop, RejectsAnUnmodelledTorqueWithoutIntegrator) {
   // 0.02 N m about roll (a 4.5 mm centre-of-mass offset): the measured angular acceleration
   // carries it into the increment, so the attitude returns to level with no integral term.
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   loop.plant().set_disturbance(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.02, -0.01, 0.002));
   const auto tr = loop.run(1.5, [&](double) { return attitude(0.0, 0.0, 0.0, W); });
   double worst = 0.0;
@@ -117,7 +116,7 @@ TEST(IndiClosedLoop, RejectsAnUnmodelledTorqueWithoutIntegrator) {
 
 TEST(IndiClosedLoop, NonFiniteInputsGiveTheLastCommandAndFlightGoesOn) {
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N();
+  const double W = loop.vehicle().weight_n();
   loop.run(0.5, [&](double) { return attitude(0.0, 0.0, 10.0 * kDeg, W); });
   IndiController& c = loop.controller();
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
@@ -128,7 +127,7 @@ TEST(IndiClosedLoop, NonFiniteInputsGiveTheLastCommandAndFlightGoesOn) {
   AttitudeSetpoint nan_q = good, zero_q = good, nan_thrust = good, inf_ff = good;
   nan_q.q_sp_WB.w() = nan;
   zero_q.q_sp_WB = Eigen::Quaterniond(0.0, 0.0, 0.0, 0.0);
-  nan_thrust.thrust_N = nan;
+  nan_thrust.thrust_n = nan;
   inf_ff.w_ff_WB_B.x() = inf;
   for (const IndiOutput& out :
        {c.update(nan_q, gyro, q, testing::kControlDt), c.update(zero_q, gyro, q, testing::kControlDt),
@@ -156,7 +155,7 @@ TEST(IndiClosedLoop, NonFiniteInputsGiveTheLastCommandAndFlightGoesOn) {
 TEST(IndiClosedLoop, SaturationKeepsRollAndPitchFirst) {
   // Full thrust, a roll step and the largest yaw rate at once: the rotors cannot give everything.
   ClosedLoop loop;
-  const double W = loop.vehicle().weight_N(), T_max = loop.vehicle().max_collective_thrust_N();
+  const double W = loop.vehicle().weight_n(), T_max = loop.vehicle().max_collective_thrust_n();
   const double k = loop.vehicle().rotor_thrust_coefficient;
   loop.run(0.2, [&](double) { return attitude(0.0, 0.0, 0.0, W); });
   AttitudeSetpoint greedy = attitude(0.0, 0.0, 30.0 * kDeg, T_max);

@@ -11,10 +11,10 @@
 namespace swiftlet::attitude {
 namespace {
 
-AttitudeSetpoint setpoint(double roll_rad, double thrust_N) {
+AttitudeSetpoint setpoint(double roll_rad, double thrust_n) {
   AttitudeSetpoint sp;
   sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()));
-  sp.thrust_N = thrust_N;
+  sp.thrust_n = thrust_n;
   return sp;
 }
 
@@ -23,7 +23,7 @@ struct Pair {
   IndiController a{IndiParams{}, sim::VehicleParams{}};
   IndiController b{IndiParams{}, sim::VehicleParams{}};
   std::mt19937 rng{7};
-  const double hover_N = sim::VehicleParams{}.weight_N();
+  const double hover_n = sim::VehicleParams{}.weight_n();
 
   Eigen::Vector3d gyro() {
     std::normal_distribution<double> n(0.0, 0.3);
@@ -32,7 +32,7 @@ struct Pair {
   void warm_up(int steps) {
     for (int i = 0; i < steps; ++i) {
       const Eigen::Vector3d w = gyro();
-      const AttitudeSetpoint sp = setpoint(0.01 * i, hover_N);
+      const AttitudeSetpoint sp = setpoint(0.01 * i, hover_n);
       a.update(sp, w, Eigen::Quaterniond::Identity(), 1.0 / 512);
       b.update(sp, w, Eigen::Quaterniond::Identity(), 1.0 / 512);
     }
@@ -44,7 +44,7 @@ TEST(IndiResolve, EqualsUpdateWithTheNewerInput) {
   p.warm_up(50);
   const Eigen::Vector3d w = p.gyro();
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()));
-  const AttitudeSetpoint old_sp = setpoint(0.1, p.hover_N), new_sp = setpoint(-0.2, 1.2 * p.hover_N);
+  const AttitudeSetpoint old_sp = setpoint(0.1, p.hover_n), new_sp = setpoint(-0.2, 1.2 * p.hover_n);
   p.a.update(old_sp, w, q, 1.0 / 512);
   const IndiOutput resolved = p.a.resolve(new_sp, w, q);
   const IndiOutput direct = p.b.update(new_sp, w, q, 1.0 / 512);
@@ -54,7 +54,7 @@ TEST(IndiResolve, EqualsUpdateWithTheNewerInput) {
   // The next steps agree too: resolve() left the history as update(new_sp) would have.
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector3d wi = p.gyro();
-    const AttitudeSetpoint sp = setpoint(-0.01 * i, p.hover_N);
+    const AttitudeSetpoint sp = setpoint(-0.01 * i, p.hover_n);
     const IndiOutput oa = p.a.update(sp, wi, q, 1.0 / 512);
     const IndiOutput ob = p.b.update(sp, wi, q, 1.0 / 512);
     ASSERT_TRUE(oa.rotor_speed_cmd_radps.isApprox(ob.rotor_speed_cmd_radps, 1e-12)) << "step " << i;
@@ -65,7 +65,7 @@ TEST(IndiResolve, SameInputGivesTheSameCommand) {
   Pair p;
   p.warm_up(30);
   const Eigen::Vector3d w = p.gyro();
-  const AttitudeSetpoint sp = setpoint(0.3, p.hover_N);
+  const AttitudeSetpoint sp = setpoint(0.3, p.hover_n);
   const IndiOutput first = p.a.update(sp, w, Eigen::Quaterniond::Identity(), 1.0 / 512);
   const IndiOutput again = p.a.resolve(sp, w, Eigen::Quaterniond::Identity());
   EXPECT_TRUE(first.rotor_speed_cmd_radps.isApprox(again.rotor_speed_cmd_radps, 1e-12));
@@ -73,10 +73,10 @@ TEST(IndiResolve, SameInputGivesTheSameCommand) {
 
 TEST(IndiResolve, NeedsAnUpdateFirstAndRejectsBadInput) {
   IndiController c{IndiParams{}, sim::VehicleParams{}};
-  const double hover_N = sim::VehicleParams{}.weight_N();
-  EXPECT_EQ(c.resolve(setpoint(0.0, hover_N), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()).status,
+  const double hover_n = sim::VehicleParams{}.weight_n();
+  EXPECT_EQ(c.resolve(setpoint(0.0, hover_n), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()).status,
             IndiStatus::InputRejected);
-  const IndiOutput ok = c.update(setpoint(0.0, hover_N), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), 1.0 / 512);
+  const IndiOutput ok = c.update(setpoint(0.0, hover_n), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), 1.0 / 512);
   const IndiOutput bad = c.resolve(setpoint(0.0, std::nan("")), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity());
   EXPECT_EQ(bad.status, IndiStatus::InputRejected);
   EXPECT_EQ(bad.rotor_speed_cmd_radps, ok.rotor_speed_cmd_radps);  // the last command is repeated

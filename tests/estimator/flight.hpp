@@ -151,8 +151,8 @@ inline FlightResult fly(const FlightConfig& cfg) {
     const Eigen::Vector3d thrust_W =
         vp.mass_kg * (a_cmd - Eigen::Vector3d(0.0, 0.0, vp.gravity_mps2)) + vp.drag_coefficient_kgps * x.v_WB_W;
     attitude::AttitudeSetpoint sp;
-    sp.thrust_N = thrust_W.norm();
-    sp.q_sp_WB = attitude_for(-thrust_W / sp.thrust_N, ref.yaw);
+    sp.thrust_n = thrust_W.norm();
+    sp.q_sp_WB = attitude_for(-thrust_W / sp.thrust_n, ref.yaw);
     const attitude::IndiOutput out = indi.update(sp, m.w_WB_B, x.q_WB, kImuDt_s);
     for (int k = 0; k < 4; ++k) plant.step(kImuDt_s / 4.0, out.rotor_speed_cmd_radps);
   }

@@ -1,5 +1,7 @@
 #include "sim/plant.hpp"
 
+#include "common/rotations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,11 +11,6 @@ namespace swiftlet::sim {
 namespace {
 
 constexpr double kDt = 1.0 / 2048.0;  // s
-
-Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
 
 PlantState hover_state(const VehicleParams& p, const Eigen::Vector3d& p_WB) {
   PlantState s;
@@ -78,11 +75,11 @@ void expect_thesis_equations(double pitch, double roll, const Eigen::Vector2d& v
   PlantState s;
   s.p_WB = Eigen::Vector3d(0.0, 0.0, -20.0);
   s.v_WB_W = Eigen::Vector3d(v0.x(), v0.y(), 0.0);
-  s.q_WB = euler_zyx(0.0, pitch, roll);
-  const double thrust = p.weight_N() / (std::cos(pitch) * std::cos(roll));
+  s.q_WB = quaternion_from_rpy(roll, pitch, 0.0);
+  const double thrust = p.weight_n() / (std::cos(pitch) * std::cos(roll));
   s.rotor_speed_radps = p.rotor_speeds_for(thrust, Eigen::Vector3d::Zero());
   plant.reset(s);
-  const double m = p.mass_kg, cd = p.drag_coefficient_kgps, W = p.weight_N();
+  const double m = p.mass_kg, cd = p.drag_coefficient_kgps, W = p.weight_n();
   // NED/FRD: nose down (pitch < 0) accelerates along +x, right wing down (roll > 0) along +y.
   const double ax_ss = -W * std::tan(pitch) / cd;
   const double ay_ss = W * std::tan(roll) / (std::cos(pitch) * cd);
@@ -122,7 +119,7 @@ TEST(Plant, DropFromOneMetreLandsAndRests) {
   Plant plant(p);
   PlantState s;
   s.p_WB = Eigen::Vector3d(0.3, 0.4, -1.0);
-  s.q_WB = euler_zyx(0.5, 0.0, 10.0 * M_PI / 180.0);
+  s.q_WB = quaternion_from_rpy(10.0 * M_PI / 180.0, 0.0, 0.5);
   plant.reset(s);
   for (int i = 0; i < 2 * 2048; ++i) {
     plant.step(kDt, Eigen::Vector4d::Zero());
@@ -142,14 +139,14 @@ TEST(Plant, DropFromOneMetreLandsAndRests) {
   EXPECT_EQ(plant.state().w_WB_B, Eigen::Vector3d::Zero());
   EXPECT_EQ(plant.a_WB_W(), Eigen::Vector3d::Zero());
   // It came down rolled; resting on its legs it is level with the heading it had.
-  EXPECT_LT(plant.state().q_WB.angularDistance(euler_zyx(0.5, 0.0, 0.0)), 1e-9);
+  EXPECT_LT(plant.state().q_WB.angularDistance(quaternion_from_rpy(0.0, 0.0, 0.5)), 1e-9);
 }
 
 TEST(Plant, IdleOnTheGroundStaysPutAndLiftsOffAboveHover) {
   const VehicleParams p;
   Plant plant(p);
   PlantState s;
-  s.q_WB = euler_zyx(1.0, 0.0, 0.0);
+  s.q_WB = quaternion_from_rpy(0.0, 0.0, 1.0);
   plant.reset(s);
   EXPECT_TRUE(plant.on_ground());
   // Idle with a differential command that would roll and yaw it in the air.

@@ -33,9 +33,9 @@ TEST(VehicleParams, DefaultsAreValidAndMatchSeedTableI) {
   EXPECT_NEAR(p.max_roll_pitch_rate_radps(), 2.0 * M_PI, 1e-12);
   EXPECT_NEAR(p.max_yaw_rate_radps(), M_PI, 1e-12);
   const double w = p.hover_rotor_speed_radps();
-  EXPECT_NEAR(4.0 * p.rotor_thrust_coefficient * w * w, p.weight_N(), 1e-12);
+  EXPECT_NEAR(4.0 * p.rotor_thrust_coefficient * w * w, p.weight_n(), 1e-12);
   // Full tilt at constant altitude must be reachable: W / cos(70 deg) <= max thrust.
-  EXPECT_LE(p.weight_N() / std::cos(p.max_tilt_rad()), p.max_collective_thrust_N());
+  EXPECT_LE(p.weight_n() / std::cos(p.max_tilt_rad()), p.max_collective_thrust_n());
 }
 
 TEST(VehicleParams, BebopFileLoadsAndEqualsDefaults) {

@@ -3,6 +3,7 @@
 #include "tools/report/metrics.hpp"
 
 #include "common/eigen_msg.hpp"
+#include "common/rotations.hpp"
 #include "components/recorder/recording.hpp"
 #include "tools/report/csv_export.hpp"
 #include "tools/report/html.hpp"
@@ -44,7 +45,7 @@ double seconds(std::int64_t ns, std::int64_t t0) { return double(ns - t0) * 1e-9
 
 // ZYX Euler angles (roll, pitch) of a body-to-world quaternion (w, x, y, z), rad.
 std::pair<double, double> roll_pitch(const std::array<double, 4>& q) {
-  const Eigen::Vector3d rpy = euler_zyx(to_quat(q));
+  const Eigen::Vector3d rpy = rpy_from_quaternion(to_quat(q));
   return {rpy.x(), rpy.y()};
 }
 
