@@ -17,6 +17,7 @@
 //   recording_probe DIR/recording.sqlite
 
 #include "common/cdr.hpp"
+#include "common/topics.hpp"
 #include "common/messages.hpp"
 #include "components/recorder/recording.hpp"
 

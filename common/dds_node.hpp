@@ -4,6 +4,7 @@
 
 #include "common/drop_counter.hpp"
 #include "common/messages.hpp"
+#include "common/topics.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -118,6 +119,18 @@ class Node {
                                           std::optional<std::int32_t> ownership_strength = {}) {
     return std::unique_ptr<Publisher<T>>(
         new Publisher<T>(*this, create_writer(topic_for<T>(topic), profile, ownership_strength), publisher_, topic));
+  }
+
+  /// A writer of a registry topic, with its writers' profile.
+  template <class T>
+  std::unique_ptr<Publisher<T>> publisher(const Topic<T>& topic, std::optional<std::int32_t> ownership_strength = {}) {
+    return publisher<T>(topic.name, topic.profile, ownership_strength);
+  }
+
+  /// A reader of a registry topic, with its readers' profile.
+  template <class T>
+  std::unique_ptr<Subscriber<T>> subscriber(const Topic<T>& topic, std::size_t queue_depth = 64) {
+    return subscriber<T>(topic.name, topic.reader_profile, queue_depth);
   }
 
   /// A reader on topic with the named profile; see Subscriber for how samples are delivered.

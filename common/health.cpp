@@ -15,7 +15,7 @@ const char* to_string(HealthState s) {
 
 HealthReporter::HealthReporter(Node& node, Executor& executor, std::shared_ptr<spdlog::logger> log, double rate_hz)
     : node_(node), executor_(executor), log_(std::move(log)) {
-  pub_ = node_.publisher<msg::Health>(topics::health(node_.name()), "health");
+  pub_ = node_.publisher<msg::Health>(topics::health(node_.name()), topics::kHealth.profile);
   executor_.add_periodic("health", rate_hz, [this](std::int64_t stamp_ns) { publish(stamp_ns); });
 }
 

@@ -155,8 +155,8 @@ bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chron
 }
 
 LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : LockstepExecutor(node, options) {
-  clock_sub_ = node.subscriber<msg::Clock>(topics::kClock, "lockstep", 1024);
-  done_pub_ = node.publisher<msg::StepDone>(topics::kStepDone, "lockstep");
+  clock_sub_ = node.subscriber(topics::kClock, 1024);
+  done_pub_ = node.publisher(topics::kStepDone);
   clock_sub_->on_sample([this](const msg::Clock&) {
     std::unique_lock lock(step_mutex_, std::try_to_lock);
     if (!lock.owns_lock()) return;  // spin() is stepping and takes this tick next
@@ -170,7 +170,7 @@ LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : Lockst
     }
   });
   if (options.observe_acks) {
-    done_sub_ = node.subscriber<msg::StepDone>(topics::kStepDone, "lockstep", 0);
+    done_sub_ = node.subscriber(topics::kStepDone, 0);
     done_sub_->on_sample([this](const msg::StepDone& d) {
       std::lock_guard lock(acks_mutex_);
       auto& stamp = acked_[d.participant().to_string()];
@@ -339,8 +339,8 @@ void LockstepFollower::finish(const msg::Clock& tick) {
 LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, LockstepOptions options)
     : LockstepExecutor(node, options), followers_(followers), end_ns_(end_ns) {
   if (followers < 0) throw std::invalid_argument("lockstep: follower count must be >= 0");
-  clock_pub_ = node.publisher<msg::Clock>(topics::kClock, "lockstep");
-  done_sub_ = node.subscriber<msg::StepDone>(topics::kStepDone, "lockstep", 1024);
+  clock_pub_ = node.publisher(topics::kClock);
+  done_sub_ = node.subscriber(topics::kStepDone, 1024);
 }
 
 LockstepMaster::~LockstepMaster() = default;

@@ -1,5 +1,6 @@
 #pragma once
-// The generated topic types, and the map from a type to its Fast DDS type support.
+// The generated topic types, and the map from a type to its Fast DDS type support. The topics
+// themselves are in common/topics.hpp.
 
 #include "AttitudeSetpointPubSubTypes.h"
 #include "ClockPubSubTypes.h"
@@ -53,23 +54,5 @@ SWIFTLET_TYPE_SUPPORT(ParamRequest)
 SWIFTLET_TYPE_SUPPORT(ParamReply)
 #undef SWIFTLET_TYPE_SUPPORT
 #undef SWIFTLET_TYPE_SUPPORT_AS
-
-/// The topic names of docs/architecture.md (Topics), in one place.
-namespace topics {
-inline constexpr const char* kTruth = "sim/truth";
-inline constexpr const char* kImu = "sensors/imu";
-inline constexpr const char* kMocapPose = "mocap/pose";
-inline constexpr const char* kState = "estimator/state";
-inline constexpr const char* kAttitudeSetpoint = "guidance/attitude_setpoint";
-inline constexpr const char* kGuidanceStatus = "guidance/status";
-inline constexpr const char* kMotorCommand = "attitude/motor_command";
-inline constexpr const char* kFlightplan = "mission/flightplan";
-inline constexpr const char* kClock = "sim/clock";
-inline constexpr const char* kStepDone = "sim/step_done";
-inline constexpr const char* kParamRequest = "param/request";
-inline constexpr const char* kParamReply = "param/reply";
-/// Health of component NAME is published on "NAME/health".
-inline std::string health(const std::string& component) { return component + "/health"; }
-}  // namespace topics
 
 }  // namespace swiftlet

@@ -33,4 +33,12 @@ inline std::string enum_name(msg::HealthState s) {
   return "UNKNOWN(" + std::to_string(static_cast<std::uint32_t>(s)) + ")";
 }
 
+inline std::string enum_name(msg::ParamOp op) {
+  switch (op) {
+    case msg::PARAM_GET: return "PARAM_GET";
+    case msg::PARAM_SET: return "PARAM_SET";
+  }
+  return "UNKNOWN(" + std::to_string(static_cast<std::uint32_t>(op)) + ")";
+}
+
 }  // namespace swiftlet

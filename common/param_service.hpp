@@ -23,8 +23,8 @@ class ParamService {
  public:
   ParamService(ComponentContext& ctx, P& params, Component& component)
       : ctx_(ctx), params_(params), component_(component) {
-    requests_ = ctx.node.subscriber<msg::ParamRequest>(topics::kParamRequest, "service", 64);
-    replies_ = ctx.node.publisher<msg::ParamReply>(topics::kParamReply, "service");
+    requests_ = ctx.node.subscriber(topics::kParamRequest, 64);
+    replies_ = ctx.node.publisher(topics::kParamReply);
     ctx.executor.add_periodic("params", 20.0, [this](std::int64_t t) { serve(t); });
   }
 

@@ -22,7 +22,21 @@ foreach(type ${SWIFTLET_IDL_TYPES})
   list(APPEND gen_sources ${gen_dir}/${type}.cxx ${gen_dir}/${type}PubSubTypes.cxx)
 endforeach()
 
-add_library(swiftlet_msgs STATIC ${gen_sources})
+# One visit_fields() per struct (common/msg_fields.hpp), from the same IDL files.
+set(idl_files)
+foreach(type ${SWIFTLET_IDL_TYPES})
+  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/swiftlet/${type}.idl)
+endforeach()
+set(fields_header ${gen_dir}/msg_fields.hpp)
+add_custom_command(
+  OUTPUT ${fields_header}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${fields_header} "-DIDL_FILES=${idl_files}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/msg_fields.cmake
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/msg_fields.cmake
+  COMMENT "visit_fields from idl/swiftlet/*.idl"
+  VERBATIM)
+
+add_library(swiftlet_msgs STATIC ${gen_sources} ${fields_header})
 # Generated headers include each other by bare name; users include "swiftlet/msg/Type.h".
 target_include_directories(swiftlet_msgs PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated ${gen_dir})
 target_link_libraries(swiftlet_msgs PUBLIC fastcdr fastrtps)

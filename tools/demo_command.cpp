@@ -130,9 +130,9 @@ int run_demo(const DemoOptions& options) {
   }
 
   Node node(NodeOptions{"demo", domain, ""});
-  auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
-  auto truth_sub = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
-  auto state_sub = node.subscriber<msg::StateEstimate>(topics::kState, "estimate", 0);
+  auto setpoint_pub = node.publisher(topics::kAttitudeSetpoint);
+  auto truth_sub = node.subscriber(topics::kTruth);
+  auto state_sub = node.subscriber(topics::kState, 0);
 
   auto child_died = [&]() -> std::string {
     for (auto& c : children) {

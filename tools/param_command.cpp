@@ -15,8 +15,8 @@ namespace swiftlet::tools {
 std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::ParamOp op, const std::string& key,
                                    const std::string& value, double timeout_s) {
   Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, ""});
-  auto requests = node.publisher<msg::ParamRequest>(topics::kParamRequest, "service");
-  auto replies = node.subscriber<msg::ParamReply>(topics::kParamReply, "service", 64);
+  auto requests = node.publisher(topics::kParamRequest);
+  auto replies = node.subscriber(topics::kParamReply, 64);
   msg::ParamRequest r;
   r.request_id((static_cast<std::uint64_t>(getpid()) << 32) ^ static_cast<std::uint64_t>(monotonic_ns()));
   r.target(target);

@@ -30,14 +30,14 @@ class AttitudeNode {
         arbiter_(s_to_ns(p.ownership_lease_s)),
         state_arbiter_(s_to_ns(p.ownership_lease_s)) {
     indi_.reset();
-    imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
-    setpoint_sub_ = ctx.node.subscriber<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+    imu_sub_ = ctx.node.subscriber(topics::kImu);
+    setpoint_sub_ = ctx.node.subscriber(topics::kAttitudeSetpoint);
     if (p.attitude_source == "truth") {
-      truth_sub_ = ctx.node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+      truth_sub_ = ctx.node.subscriber(topics::kTruth);
     } else {
-      state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
+      state_sub_ = ctx.node.subscriber(topics::kState);
     }
-    cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
+    cmd_pub_ = ctx.node.publisher(topics::kMotorCommand);
     if (p.trigger == "event") {
       // tick() acts once per gyro sample, and once more for a setpoint made from a new mocap
       // sample. With the attitude from the estimator, the estimate made from an IMU sample
@@ -88,7 +88,7 @@ class AttitudeNode {
     }
     if (!is_unit_quaternion(q)) {
       if (stamp_ns != last_bad_attitude_ns_) {
-        ctx_.node.drops().add(truth_sub_ ? topics::kTruth : topics::kState, "bad-quaternion");
+        ctx_.node.drops().add(truth_sub_ ? topics::kTruth.name : topics::kState.name, "bad-quaternion");
         last_bad_attitude_ns_ = stamp_ns;
       }
       return false;
@@ -113,7 +113,7 @@ class AttitudeNode {
     const auto owner = arbiter_.owner(now_ns);
     if (!owner) return;
     if (*owner != owner_) {
-      ctx_.log->info("{}: following {} (strength {}){}", topics::kAttitudeSetpoint, *owner, arbiter_.heard(*owner).strength,
+      ctx_.log->info("{}: following {} (strength {}){}", topics::kAttitudeSetpoint.name, *owner, arbiter_.heard(*owner).strength,
                      owner_.empty() ? "" : ", was " + owner_);
       owner_ = *owner;
     }

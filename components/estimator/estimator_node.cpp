@@ -26,9 +26,9 @@ class EstimatorNode {
  public:
   EstimatorNode(ComponentContext& ctx, const EstimatorNodeParams& p)
       : ctx_(ctx), p_(p), model_(load_model(p)), est_(p.estimator, model_) {
-    imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor", 64);
-    mocap_sub_ = ctx.node.subscriber<msg::MocapPose>(topics::kMocapPose, "sensor", 64);
-    state_pub_ = ctx.node.publisher<msg::StateEstimate>(topics::kState, "estimate", p.ownership_strength);
+    imu_sub_ = ctx.node.subscriber(topics::kImu, 64);
+    mocap_sub_ = ctx.node.subscriber(topics::kMocapPose, 64);
+    state_pub_ = ctx.node.publisher(topics::kState, p.ownership_strength);
     if (p.trigger == "event") {
       // Both inputs wake it, and both publish an estimate: a mocap sample is folded in and the
       // corrected estimate (still stamped with the last IMU sample) goes out at once, so the

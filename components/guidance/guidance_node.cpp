@@ -111,15 +111,15 @@ class GuidanceNode {
         }
       }
     }
-    state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
-    plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
-    setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
-    status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "status");
+    state_sub_ = ctx.node.subscriber(topics::kState);
+    plan_sub_ = ctx.node.subscriber(topics::kFlightplan);
+    setpoint_pub_ = ctx.node.publisher(topics::kAttitudeSetpoint, p.ownership_strength);
+    status_pub_ = ctx.node.publisher(topics::kGuidanceStatus);
     if (p.peer_wait_s > 0.0) {
       // Listening to peers is start-up work. The reader stays after it (no queue, so nothing to
       // drain): a loop may run on a DDS listener thread, where deleting a reader can deadlock.
       listening_ = true;
-      peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor", 0);
+      peer_sub_ = ctx.node.subscriber(topics::kGuidanceStatus, 0);
       peer_sub_->on_sample([this](const msg::GuidanceStatus& st) {
         if (st.writer().to_string() == ctx_.node.name().substr(0, 31) || st.plan_id() == 0) return;
         std::lock_guard lock(peer_mutex_);
@@ -144,7 +144,7 @@ class GuidanceNode {
       Flightplan plan = from_msg(m);
       if (const std::string err = plan.validate(); !err.empty()) {
         ctx_.node.drops().add(topics::kFlightplan, "invalid");
-        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan, m.plan_id(), err);
+        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan.name, m.plan_id(), err);
         return;
       }
       if (mission_ && mission_->plan().id == plan.id) return;  // the same plan again (transient local)

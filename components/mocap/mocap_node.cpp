@@ -16,8 +16,8 @@ namespace {
 class MocapNode {
  public:
   MocapNode(ComponentContext& ctx, const MocapNodeParams& p) : ctx_(ctx), p_(p), source_(p.mocap) {
-    truth_sub_ = ctx.node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor", 256);
-    pose_pub_ = ctx.node.publisher<msg::MocapPose>(topics::kMocapPose, "sensor");
+    truth_sub_ = ctx.node.subscriber(topics::kTruth, 256);
+    pose_pub_ = ctx.node.publisher(topics::kMocapPose);
     ctx.executor.add_periodic("mocap", p.loop_rate_hz, [this](std::int64_t t) { tick(t); });
     ctx.log->info("mocap at {} Hz, noise {} m / {} rad, latency {} s + [0, {}] s, dropout {}, outages '{}' ({})",
                   p.mocap.rate_hz, p.mocap.position_noise_m, p.mocap.heading_noise_rad, p.mocap.latency_s,

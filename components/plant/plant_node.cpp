@@ -23,9 +23,9 @@ class PlantNode {
     s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw_initial_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
     plant_.reset(s);
     dt_s_ = 1.0 / p.rate_hz;
-    truth_pub_ = ctx.node.publisher<msg::GroundTruth>(topics::kTruth, "sensor");
-    imu_pub_ = ctx.node.publisher<msg::ImuSample>(topics::kImu, "sensor");
-    cmd_sub_ = ctx.node.subscriber<msg::MotorCommand>(topics::kMotorCommand, "command");
+    truth_pub_ = ctx.node.publisher(topics::kTruth);
+    imu_pub_ = ctx.node.publisher(topics::kImu);
+    cmd_sub_ = ctx.node.subscriber(topics::kMotorCommand);
     ctx.executor.add_periodic("plant", p.rate_hz, [this](std::int64_t t) { tick(t); });
     ctx.log->info("{}", vehicle::summary(p.vehicle_file, plant_.params()));
   }

@@ -1,6 +1,6 @@
-// The recorder process: subscribes every topic of the run and appends each sample, serialized,
-// to the recording. In lockstep it sees every sample (the clock releases them); in real time
-// what it missed shows as gaps in seq.
+// The recorder process: subscribes every recorded topic of the registry (common/topics.hpp) and
+// appends each sample, serialized, to the recording. In lockstep it sees every sample (the clock
+// releases them); in real time what it missed shows as gaps in seq.
 
 #include "components/entries.hpp"
 #include "common/cdr.hpp"
@@ -15,6 +15,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 #include <tuple>
 #include <utility>
 
@@ -37,19 +38,13 @@ struct RecorderParams {
 class RecorderNode {
  public:
   RecorderNode(ComponentContext& ctx, const RecorderParams& p) : ctx_(ctx), recording_(p.file, Recording::Mode::ReadWrite) {
-    add<msg::GroundTruth>(topics::kTruth, "sensor");
-    add<msg::ImuSample>(topics::kImu, "sensor");
-    add<msg::MocapPose>(topics::kMocapPose, "sensor");
-    add<msg::StateEstimate>(topics::kState, "estimate");
-    add<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
-    add<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor");
-    add<msg::MotorCommand>(topics::kMotorCommand, "command");
-    add<msg::Flightplan>(topics::kFlightplan, "state");
-    add<msg::ParamRequest>(topics::kParamRequest, "service");
-    add<msg::ParamReply>(topics::kParamReply, "service");
+    topics::for_each([this](const auto& t) {
+      using T = typename std::decay_t<decltype(t)>::type;
+      if (t.recorded && !std::is_same_v<T, msg::Health>) add(t, t.name);
+    });
     std::stringstream names(p.health_of);
     for (std::string name; std::getline(names, name, ',');) {
-      if (!name.empty()) add<msg::Health>(topics::health(name), "health");
+      if (!name.empty()) add(topics::kHealth, topics::health(name));
     }
     writer_ = std::thread([this] { write_batches(); });
     ctx.executor.add_periodic("flush", p.flush_hz, [this](std::int64_t) { flush(); });
@@ -79,9 +74,9 @@ class RecorderNode {
 
  private:
   template <class T>
-  void add(const std::string& topic, const char* profile) {
+  void add(const Topic<T>& entry, const std::string& topic) {
     recording_.add_topic(topic, TypeSupportOf<T>::name);
-    auto sub = ctx_.node.subscriber<T>(topic, profile, 0);
+    auto sub = ctx_.node.subscriber<T>(topic, entry.reader_profile, 0);
     sub->on_sample_sourced([this, topic](const T& s, std::int64_t source_ns) {
       RawSample r{topic, s.seq(), static_cast<std::int64_t>(s.stamp_ns()), ctx_.executor.now_ns(), serialize(s), source_ns};
       std::lock_guard lock(mutex_);

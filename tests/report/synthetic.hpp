@@ -2,6 +2,7 @@
 // Synthetic recordings with a known trajectory, written like the recorder writes them.
 
 #include "common/cdr.hpp"
+#include "common/topics.hpp"
 #include "common/messages.hpp"
 #include "components/recorder/recording.hpp"
 

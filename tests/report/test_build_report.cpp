@@ -1,5 +1,6 @@
 // build_report: report.html and the gnuplot plots of a synthetic run; the page in headless Chromium.
 #include "synthetic.hpp"
+#include "common/topics.hpp"
 #include "tools/report/metrics.hpp"
 #include "tools/report/report.hpp"
 #include "tools/report/run_data.hpp"

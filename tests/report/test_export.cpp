@@ -1,5 +1,6 @@
 // CSV export: the flattener of every recorded type, lockstep columns and byte identity.
 #include "synthetic.hpp"
+#include "common/topics.hpp"
 #include "tools/report/csv_export.hpp"
 
 #include <gtest/gtest.h>

@@ -5,6 +5,7 @@
 // are covered by test_metrics.cpp.
 
 #include "synthetic.hpp"
+#include "common/topics.hpp"
 #include "tools/report/metrics.hpp"
 #include "tools/report/run_data.hpp"
 

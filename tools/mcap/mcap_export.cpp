@@ -1,4 +1,5 @@
 #include "tools/mcap/mcap_export.hpp"
+#include "common/topics.hpp"
 
 #include "common/cdr.hpp"
 #include "components/recorder/recording.hpp"
@@ -169,10 +170,8 @@ std::string truncated_copy(const std::string& db, std::string& note) {
 }
 
 std::string profile_of(const std::string& topic) {
+  // The readers' profile: the one the recorder subscribed with.
   if (const auto* t = tools::find_topic(topic)) return t->profile;
-  // The recorder subscribes the parameter service's topics with the "service" profile; they are
-  // not in the topics table.
-  if (topic == topics::kParamRequest || topic == topics::kParamReply) return "service";
   return "";
 }
 

@@ -1,4 +1,5 @@
 #include "tools/mcap/mcap_import.hpp"
+#include "common/topics.hpp"
 
 #include "common/cdr.hpp"
 #include "components/recorder/recording.hpp"

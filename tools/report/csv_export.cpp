@@ -1,8 +1,9 @@
 #include "tools/report/csv_export.hpp"
 
-#include "common/msg_names.hpp"
-
 #include "common/cdr.hpp"
+#include "common/msg_fields.hpp"
+#include "common/msg_names.hpp"
+#include "common/topics.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <type_traits>
 
 namespace swiftlet::report {
 
@@ -41,11 +43,17 @@ void put(Row& r, const std::string& n, const eprosima::fastrtps::fixed_string<N>
   r.add(n, s.to_string());
 }
 
+template <class E>
+struct is_fixed_string : std::false_type {};
+template <std::size_t N>
+struct is_fixed_string<eprosima::fastrtps::fixed_string<N>> : std::true_type {};
 
 struct Context {
   bool lockstep = true;
-  // Child tables by field name; null while only the header is wanted.
+  // Child tables by field name; null inside an element (no child tables of child tables).
   std::map<std::string, std::vector<Row>>* children = nullptr;
+  // Only the header is wanted: an empty sequence still gives its child table a header row.
+  bool header = false;
 };
 
 void child(const Context& c, const std::string& field, std::uint64_t seq, std::uint64_t stamp_ns, std::size_t index,
@@ -60,178 +68,58 @@ void child(const Context& c, const std::string& field, std::uint64_t seq, std::u
   (*c.children)[field].push_back(std::move(r));
 }
 
-void flatten(const msg::GroundTruth& m, Row& r, const Context&) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "p_WB", m.p_WB());
-  put(r, "v_WB_W", m.v_WB_W());
-  put(r, "a_WB_W", m.a_WB_W());
-  put(r, "q_WB", m.q_WB());
-  put(r, "w_WB_B", m.w_WB_B());
-  put(r, "rotor_speed_radps", m.rotor_speed_radps());
-  put(r, "on_ground", m.on_ground());
-  put(r, "touchdown_speed_mps", m.touchdown_speed_mps());
-}
+// Flattens a sample into a row, as a visitor of common/msg_fields.hpp; a sequence becomes a
+// count column here and one row per element in its child table.
+class Flatten {
+ public:
+  Flatten(Row& row, const Context& c, std::uint64_t seq, std::uint64_t stamp_ns)
+      : row_(row), c_(c), seq_(seq), stamp_ns_(stamp_ns) {}
 
-void flatten(const msg::ImuSample& m, Row& r, const Context&) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "w_WB_B", m.w_WB_B());
-  put(r, "f_B", m.f_B());
-}
-
-void flatten(const msg::MocapPose& m, Row& r, const Context&) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "origin_ns", m.origin_ns());
-  put(r, "rigid_body_id", m.rigid_body_id());
-  put(r, "p_WB", m.p_WB());
-  put(r, "q_WB", m.q_WB());
-  put(r, "tracked", m.tracked());
-}
-
-void flatten(const msg::StateEstimate& m, Row& r, const Context&) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "origin_ns", m.origin_ns());
-  put(r, "p_WB", m.p_WB());
-  put(r, "v_WB_W", m.v_WB_W());
-  put(r, "a_WB_W", m.a_WB_W());
-  put(r, "q_WB", m.q_WB());
-  put(r, "w_WB_B", m.w_WB_B());
-  put(r, "position_trusted", m.position_trusted());
-  put(r, "mocap_age_s", m.mocap_age_s());
-  put(r, "writer", m.writer());
-  put(r, "strength", m.strength());
-}
-
-void flatten(const msg::AttitudeSetpoint& m, Row& r, const Context&) {
-  put(r, "vehicle_id", m.vehicle_id());
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "origin_ns", m.origin_ns());
-  put(r, "q_WB", m.q_WB());
-  put(r, "thrust_n", m.thrust_n());
-  put(r, "w_WB_B_ff", m.w_WB_B_ff());
-  put(r, "source", m.source());
-  put(r, "writer", m.writer());
-  put(r, "strength", m.strength());
-}
-
-void flatten(const msg::GuidanceStatus& m, Row& r, const Context& c) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "origin_ns", m.origin_ns());
-  put(r, "controller", m.controller());
-  put(r, "writer", m.writer());
-  r.add("mode", enum_name(m.mode()));
-  put(r, "plan_id", m.plan_id());
-  put(r, "waypoint_index", m.waypoint_index());
-  put(r, "lap", m.lap());
-  put(r, "flightplan_done", m.flightplan_done());
-  // ' ' (no critical axis) is kept as is; a NUL would end the CSV cell early, so it becomes empty.
-  r.add("saturated_axis", m.saturated_axis() == '\0' ? std::string() : std::string(1, m.saturated_axis()));
-  put(r, "switch_time_s", m.switch_time_s());
-  put(r, "arrival_time_s", m.arrival_time_s());
-  put(r, "saturation_angle_rad", m.saturation_angle_rad());
-  put(r, "lateral_angle_rad", m.lateral_angle_rad());
-  put(r, "evaluations", m.evaluations());
-  // Wall time of the solve: differs between identical lockstep runs.
-  if (!c.lockstep) put(r, "solve_time_ns", m.solve_time_ns());
-  put(r, "reason", m.reason());
-}
-
-void flatten(const msg::MotorCommand& m, Row& r, const Context&) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "origin_ns", m.origin_ns());
-  put(r, "rotor_speed_radps", m.rotor_speed_radps());
-  put(r, "failsafe", m.failsafe());
-  put(r, "setpoint_writer", m.setpoint_writer());
-}
-
-void flatten(const msg::Flightplan& m, Row& r, const Context& c) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "plan_id", m.plan_id());
-  put(r, "laps", m.laps());
-  put(r, "loop_start", m.loop_start());
-  put(r, "waypoints_count", std::uint64_t{m.waypoints().size()});
-  for (std::size_t i = 0; i < m.waypoints().size(); ++i) {
-    const auto& w = m.waypoints()[i];
-    Row e;
-    put(e, "p_W", w.p_W());
-    put(e, "speed_mps", w.speed_mps());
-    put(e, "acceptance_radius_m", w.acceptance_radius_m());
-    put(e, "heading_rad", w.heading_rad());
-    put(e, "controller", w.controller());
-    child(c, "waypoints", m.seq(), m.stamp_ns(), i, std::move(e));
+  template <class X>
+  void operator()(const Field& f, const X& value) {
+    if (f.wall_clock && c_.lockstep) return;
+    if constexpr (std::is_enum_v<X>) {
+      row_.add(f.name, enum_name(value));
+    } else {
+      put(row_, f.name, value);
+    }
   }
-}
-
-void flatten(const msg::Health& m, Row& r, const Context& c) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "name", m.name());
-  r.add("state", enum_name(m.state()));
-  put(r, "detail", m.detail());
-  put(r, "loops_count", std::uint64_t{m.loops().size()});
-  put(r, "drops_count", std::uint64_t{m.drops().size()});
-  for (std::size_t i = 0; i < m.loops().size(); ++i) {
-    const auto& l = m.loops()[i];
-    Row e;
-    put(e, "name", l.name());
-    put(e, "target_hz", l.target_hz());
-    put(e, "achieved_hz", l.achieved_hz());
-    put(e, "period_error_p99_us", l.period_error_p99_us());
-    child(c, "loops", m.seq(), m.stamp_ns(), i, std::move(e));
+  void operator()(const Field& f, char value) {
+    // ' ' (GuidanceStatus: no critical axis) is kept as is; a NUL would end the CSV cell early,
+    // so it becomes empty.
+    row_.add(f.name, value == '\0' ? std::string() : std::string(1, value));
   }
-  for (std::size_t i = 0; i < m.drops().size(); ++i) {
-    const auto& d = m.drops()[i];
-    Row e;
-    put(e, "topic", d.topic());
-    put(e, "reason", d.reason());
-    put(e, "count", d.count());
-    child(c, "drops", m.seq(), m.stamp_ns(), i, std::move(e));
+  template <class E>
+  void operator()(const Field& f, const std::vector<E>& items) {
+    put(row_, std::string(f.name) + "_count", std::uint64_t{items.size()});
+    if (c_.header && items.empty()) return element(f.name, 0, E{});
+    for (std::size_t i = 0; i < items.size(); ++i) element(f.name, i, items[i]);
   }
-}
 
-void flatten(const msg::Clock& m, Row& r, const Context& c) {
-  put(r, "stamp_ns", m.stamp_ns());
-  put(r, "seq", m.seq());
-  put(r, "counts_count", std::uint64_t{m.counts().size()});
-  for (std::size_t i = 0; i < m.counts().size(); ++i) {
+ private:
+  template <class E>
+  void element(const char* field, std::size_t index, const E& item) {
     Row e;
-    put(e, "topic", m.counts()[i].topic());
-    put(e, "published", m.counts()[i].published());
-    child(c, "counts", m.seq(), m.stamp_ns(), i, std::move(e));
+    if constexpr (std::is_class_v<E> && !is_fixed_string<E>::value) {
+      const Context inner{c_.lockstep, nullptr, c_.header};
+      Flatten nested(e, inner, seq_, stamp_ns_);
+      visit_fields(item, nested);
+    } else {
+      put(e, "value", item);
+    }
+    child(c_, field, seq_, stamp_ns_, index, std::move(e));
   }
-}
 
-// A sample with one element in every sequence, so that child tables get a header even when the
-// recording has no element.
+  Row& row_;
+  const Context& c_;
+  std::uint64_t seq_;
+  std::uint64_t stamp_ns_;
+};
+
 template <class T>
-T header_sample() {
-  return T{};
-}
-template <>
-msg::Flightplan header_sample<msg::Flightplan>() {
-  msg::Flightplan p;
-  p.waypoints().resize(1);
-  return p;
-}
-template <>
-msg::Health header_sample<msg::Health>() {
-  msg::Health h;
-  h.loops().resize(1);
-  h.drops().resize(1);
-  return h;
-}
-template <>
-msg::Clock header_sample<msg::Clock>() {
-  msg::Clock k;
-  k.counts().resize(1);
-  return k;
+void flatten(const T& m, Row& r, const Context& c) {
+  Flatten f(r, c, m.seq(), m.stamp_ns());
+  visit_fields(m, f);
 }
 
 template <class T>
@@ -241,11 +129,11 @@ void export_topic(const recorder::Recording& rec, const std::string& topic, bool
   std::map<std::string, std::vector<Row>> header_children;
   Row header;
   if (lockstep) header.add("recv_ns", "");
-  flatten(header_sample<T>(), header, Context{lockstep, &header_children});
+  flatten(T{}, header, Context{lockstep, &header_children, true});
 
   CsvTable main{stem + ".csv", header.names, {}};
   std::map<std::string, std::vector<Row>> children;
-  const Context c{lockstep, &children};
+  const Context c{lockstep, &children, false};
   rec.for_each(topic, [&](const recorder::RawSample& raw) {
     T m;
     if (!deserialize(raw.data, m)) {
@@ -319,18 +207,11 @@ std::vector<CsvTable> export_tables(const recorder::Recording& rec, bool lockste
   std::uint64_t bad = 0;
   std::vector<std::string> skipped;
   using Exporter = void (*)(const recorder::Recording&, const std::string&, bool, std::vector<CsvTable>&, std::uint64_t&);
-  const std::map<std::string, Exporter> exporters = {
-      {TypeSupportOf<msg::GroundTruth>::name, &export_topic<msg::GroundTruth>},
-      {TypeSupportOf<msg::ImuSample>::name, &export_topic<msg::ImuSample>},
-      {TypeSupportOf<msg::MocapPose>::name, &export_topic<msg::MocapPose>},
-      {TypeSupportOf<msg::StateEstimate>::name, &export_topic<msg::StateEstimate>},
-      {TypeSupportOf<msg::AttitudeSetpoint>::name, &export_topic<msg::AttitudeSetpoint>},
-      {TypeSupportOf<msg::GuidanceStatus>::name, &export_topic<msg::GuidanceStatus>},
-      {TypeSupportOf<msg::MotorCommand>::name, &export_topic<msg::MotorCommand>},
-      {TypeSupportOf<msg::Flightplan>::name, &export_topic<msg::Flightplan>},
-      {TypeSupportOf<msg::Health>::name, &export_topic<msg::Health>},
-      {TypeSupportOf<msg::Clock>::name, &export_topic<msg::Clock>},
-  };
+  std::map<std::string, Exporter> exporters;
+  topics::for_each([&](const auto& t) {
+    using T = typename std::decay_t<decltype(t)>::type;
+    exporters[TypeSupportOf<T>::name] = &export_topic<T>;
+  });
   for (const auto& [topic, type] : rec.topics()) {
     const auto it = exporters.find(type);
     if (it == exporters.end()) {

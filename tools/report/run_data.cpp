@@ -1,4 +1,5 @@
 #include "tools/report/run_data.hpp"
+#include "common/topics.hpp"
 
 #include "common/cdr.hpp"
 

@@ -102,7 +102,8 @@ std::vector<TopicRow> summarize_topics(const std::vector<DiscoveredEndpoint>& en
   std::vector<TopicRow> rows;
   for (const auto& [topic, list] : by_topic) {
     const KnownTopic* known = find_topic(topic);
-    const std::string expected = known ? known->profile : "";
+    const std::string writer_expected = known ? known->writer_profile : "";
+    const std::string reader_expected = known ? known->profile : "";
     std::vector<std::string> types, writer_qos, reader_qos;
     std::set<std::string> pubs, subs;
     auto add_unique = [](std::vector<std::string>& v, const std::string& x) {
@@ -110,7 +111,8 @@ std::vector<TopicRow> summarize_topics(const std::vector<DiscoveredEndpoint>& en
     };
     for (const auto* e : list) {
       add_unique(types, short_type_name(e->type));
-      add_unique(e->writer ? writer_qos : reader_qos, infer_profile(e->qos, e->writer, profiles, expected));
+      add_unique(e->writer ? writer_qos : reader_qos,
+                 infer_profile(e->qos, e->writer, profiles, e->writer ? writer_expected : reader_expected));
       (e->writer ? pubs : subs).insert(e->participant);
     }
     TopicRow r;

@@ -2,19 +2,23 @@
 
 namespace swiftlet::tools {
 
+namespace {
+
+template <class T>
+KnownTopic row(const Topic<T>& t) {
+  return {t.name, type_name_of<T>(), t.reader_profile, t.profile, t.writers, t.readers};
+}
+
+}  // namespace
+
 const std::vector<KnownTopic>& known_topics() {
-  static const std::vector<KnownTopic> table{
-      {topics::kTruth, "GroundTruth", "sensor"},
-      {topics::kImu, "ImuSample", "sensor"},
-      {topics::kMocapPose, "MocapPose", "sensor"},
-      {topics::kState, "StateEstimate", "estimate"},
-      {topics::kAttitudeSetpoint, "AttitudeSetpoint", "command"},
-      {topics::kGuidanceStatus, "GuidanceStatus", "sensor"},
-      {topics::kMotorCommand, "MotorCommand", "command"},
-      {topics::kFlightplan, "Flightplan", "state"},
-      {topics::kClock, "Clock", "lockstep"},
-      {topics::kStepDone, "StepDone", "lockstep"},
-  };
+  static const std::vector<KnownTopic> table = [] {
+    std::vector<KnownTopic> rows;
+    topics::for_each([&](const auto& t) {
+      if (std::string(t.name) != topics::kHealth.name) rows.push_back(row(t));
+    });
+    return rows;
+  }();
   return table;
 }
 
@@ -25,7 +29,7 @@ const KnownTopic* find_topic(const std::string& topic) {
   static const std::string suffix = "/health";
   if (topic.size() > suffix.size() && topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) == 0) {
     // One row per component would need the component list; every NAME/health shares this one.
-    static const KnownTopic health{"NAME/health", "Health", "health"};
+    static const KnownTopic health = row(topics::kHealth);
     return &health;
   }
   return nullptr;
@@ -34,7 +38,7 @@ const KnownTopic* find_topic(const std::string& topic) {
 std::string known_topic_names() {
   std::string s;
   for (const auto& t : known_topics()) s += t.name + ", ";
-  return s + "NAME/health";
+  return s + topics::kHealth.name;
 }
 
 std::string short_type_name(const std::string& type_name) {

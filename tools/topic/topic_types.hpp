@@ -1,10 +1,12 @@
 #pragma once
-// The topics swiftlet knows, the type of each, and a dispatch from a type name to the generated
-// C++ type, so one template serves every topic tool.
+// The topics swiftlet knows, as rows for the topic tools (from the registry, common/topics.hpp),
+// and a dispatch from a type name to the generated C++ type, so one template serves every topic
+// tool.
 
-#include "common/messages.hpp"
+#include "common/topics.hpp"
 
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -13,20 +15,29 @@ namespace swiftlet::tools {
 template <class... Ts>
 struct TypeList {};
 
-/// Every topic type of common/messages.hpp.
-using TopicTypes = TypeList<msg::GroundTruth, msg::ImuSample, msg::MocapPose, msg::StateEstimate,
-                            msg::AttitudeSetpoint, msg::GuidanceStatus, msg::MotorCommand, msg::Flightplan,
-                            msg::Health, msg::Clock, msg::StepDone>;
+namespace detail {
+template <class Tuple>
+struct TypesOf;
+template <class... Ts>
+struct TypesOf<std::tuple<Topic<Ts>...>> {
+  using type = TypeList<Ts...>;
+};
+}  // namespace detail
 
-/// One row of the topics table (docs/architecture.md): the name, the type without its module
-/// prefix and the QoS profile its writers and readers use.
+/// The type of every topic of the registry.
+using TopicTypes = detail::TypesOf<std::remove_const_t<decltype(topics::kAll)>>::type;
+
+/// One row of the registry with the type by its short name.
 struct KnownTopic {
   std::string name;
-  std::string type;
-  std::string profile;
+  std::string type;              // without its module prefix ("GroundTruth")
+  std::string profile;           // QoS profile of its readers: the one a tool's or recorder's reader takes
+  std::string writer_profile;    // of its writers
+  std::string writers;
+  std::string readers;
 };
 
-/// The fixed topics of the table; `NAME/health` (any NAME) is a Health topic besides these.
+/// The fixed topics of the registry; `NAME/health` (any NAME) is a Health topic besides these.
 const std::vector<KnownTopic>& known_topics();
 
 /// The row of topic, `NAME/health` included; nullptr when swiftlet does not know the topic.
