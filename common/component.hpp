@@ -5,10 +5,8 @@
 // (components/entries.hpp), which runs as a process of its own or on a thread of a host:
 //
 //   int attitude_main(int argc, char** argv, Hosted* hosted) {
-//     return run_component<AttitudeNodeParams>(argc, argv, "attitude", "INDI attitude loop",
-//         [](ComponentContext& ctx, const AttitudeNodeParams& p) {
-//           return std::make_unique<AttitudeNode>(ctx, p);
-//         }, hosted);
+//     return component_main<AttitudeNode, AttitudeNodeParams>(argc, argv, hosted, "attitude",
+//                                                             "swiftlet INDI attitude loop");
 //   }
 
 #include "common/component_context.hpp"
@@ -186,6 +184,15 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   log->info("stopped");
   log->flush();
   return 0;
+}
+
+/// A component's entry point: run_component with a Node made as Node(ctx, params), kept alive
+/// until the component stops.
+template <class Node, class Params>
+int component_main(int argc, char** argv, Hosted* hosted, const char* name, const char* description) {
+  return run_component<Params>(
+      argc, argv, name, description,
+      [](ComponentContext& ctx, const Params& p) { return std::make_unique<Node>(ctx, p); }, hosted);
 }
 
 }  // namespace swiftlet

@@ -27,8 +27,8 @@ class AttitudeNode {
         p_(p),
         vehicle_(vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file))),
         indi_(p.indi, vehicle_),
-        arbiter_(s_to_ns(p.ownership_lease_s)),
-        state_arbiter_(s_to_ns(p.ownership_lease_s)) {
+        arbiter_(s_to_ns(p.loop.ownership_lease_s)),
+        state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
     indi_.reset();
     imu_sub_ = ctx.node.subscriber(topics::kImu);
     setpoint_sub_ = ctx.node.subscriber(topics::kAttitudeSetpoint);
@@ -38,27 +38,24 @@ class AttitudeNode {
       state_sub_ = ctx.node.subscriber(topics::kState);
     }
     cmd_pub_ = ctx.node.publisher(topics::kMotorCommand);
-    if (p.trigger == "event") {
+    const LoopTrigger wake = add_loop(ctx.executor, "attitude", p.loop, [this](std::int64_t t) { tick(t); });
+    if (p.loop.event()) {
       // tick() acts once per gyro sample, and once more for a setpoint made from a new mocap
       // sample. With the attitude from the estimator, the estimate made from an IMU sample
       // arrives just after that sample, so it is the event: running on the IMU sample would fly
       // every cycle on the previous estimate, one IMU period late.
-      const LoopTrigger wake = ctx.executor.add_triggered("attitude", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
-                                                          [this](std::int64_t t) { tick(t); });
       if (state_sub_) {
         state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
       } else {
         imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
       }
       setpoint_sub_->on_sample([wake](const msg::AttitudeSetpoint&) { wake.fire(); });
-    } else {
-      ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
     }
     ctx.log->info("{}; INDI effectiveness_scale {}, max tilt {} deg, G1 roll {:.5g} pitch {:.5g} yaw {:.5g} "
                   "rad/s^2 per rad/s (rotor 0)",
                   vehicle::summary(p.vehicle_file, vehicle_), p.indi.effectiveness_scale, indi_.params().max_tilt_deg,
                   indi_.params().g1_roll[0], indi_.params().g1_pitch[0], indi_.params().g1_yaw[0]);
-    ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.rate_hz, p.attitude_source,
+    ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.loop.rate_hz, p.attitude_source,
                   p.setpoint_timeout_s);
   }
 
@@ -157,7 +154,7 @@ class AttitudeNode {
       ctx_.health.set(msg::HEALTH_DEGRADED, "sensor inputs stale: holding the last command");
       return;
     }
-    const double dt_s = last_imu_ns_ < 0 ? 1.0 / p_.rate_hz : ns_to_s(imu_stamp - last_imu_ns_);
+    const double dt_s = last_imu_ns_ < 0 ? 1.0 / p_.loop.rate_hz : ns_to_s(imu_stamp - last_imu_ns_);
     last_imu_ns_ = imu_stamp;
 
     msg::MotorCommand cmd;
@@ -224,11 +221,8 @@ class AttitudeNode {
 namespace swiftlet {
 
 int attitude_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<attitude::AttitudeNodeParams>(
-      argc, argv, "attitude", "swiftlet INDI attitude loop",
-      [](ComponentContext& ctx, const attitude::AttitudeNodeParams& p) {
-        return std::make_unique<attitude::AttitudeNode>(ctx, p);
-      }, hosted);
+  return component_main<attitude::AttitudeNode, attitude::AttitudeNodeParams>(argc, argv, hosted, "attitude",
+                                                                              "swiftlet INDI attitude loop");
 }
 
 }  // namespace swiftlet

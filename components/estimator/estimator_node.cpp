@@ -29,18 +29,14 @@ class EstimatorNode {
     imu_sub_ = ctx.node.subscriber(topics::kImu, 64);
     mocap_sub_ = ctx.node.subscriber(topics::kMocapPose, 64);
     state_pub_ = ctx.node.publisher(topics::kState, p.ownership_strength);
-    if (p.trigger == "event") {
+    const LoopTrigger wake = add_loop(ctx.executor, "estimator", p.loop, [this](std::int64_t t) { tick(t); });
+    if (p.loop.event()) {
       // Both inputs wake it, and both publish an estimate: a mocap sample is folded in and the
       // corrected estimate (still stamped with the last IMU sample) goes out at once, so the
       // position loop does not wait up to an IMU period for it.
       publish_on_mocap_ = true;
-      const LoopTrigger wake = ctx.executor.add_triggered("estimator", p.loop_rate_hz,
-                                                          kEventMaxRateFactor * p.loop_rate_hz,
-                                                          [this](std::int64_t t) { tick(t); });
       imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
       mocap_sub_->on_sample([wake](const msg::MocapPose&) { wake.fire(); });
-    } else {
-      ctx.executor.add_periodic("estimator", p.loop_rate_hz, [this](std::int64_t t) { tick(t); });
     }
     ctx.log->info("{}; path model mass_scale {}, drag_scale {}",
                   vehicle::summary(p.vehicle_file, vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file))),
@@ -155,11 +151,8 @@ class EstimatorNode {
 namespace swiftlet {
 
 int estimator_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<estimator::EstimatorNodeParams>(
-      argc, argv, "estimator", "swiftlet state estimator (complementary filter)",
-      [](ComponentContext& ctx, const estimator::EstimatorNodeParams& p) {
-        return std::make_unique<estimator::EstimatorNode>(ctx, p);
-      }, hosted);
+  return component_main<estimator::EstimatorNode, estimator::EstimatorNodeParams>(argc, argv, hosted, "estimator",
+                                                                                  "swiftlet state estimator (complementary filter)");
 }
 
 }  // namespace swiftlet

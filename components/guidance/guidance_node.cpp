@@ -94,7 +94,7 @@ GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
 class GuidanceNode {
  public:
   GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p)
-      : ctx_(ctx), p_(with_vehicle(p, ctx)), state_arbiter_(s_to_ns(p.ownership_lease_s)) {
+      : ctx_(ctx), p_(with_vehicle(p, ctx)), state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
     for (const char* variant : {"bangbang", "bangbang-comp", "pid"}) {
       GuidanceParams gp = p_.guidance;
       gp.controller = variant;
@@ -126,15 +126,10 @@ class GuidanceNode {
         if (listening_) heard_ = st;
       });
     }
-    if (p.trigger == "event") {
-      // Each estimate is acted on once (tick() checks its seq), so a run per estimate is the rate.
-      const LoopTrigger wake = ctx.executor.add_triggered("guidance", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
-                                                          [this](std::int64_t t) { tick(t); });
-      state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
-    } else {
-      ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
-    }
-    ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.rate_hz, p.guidance.controller,
+    // Each estimate is acted on once (tick() checks its seq), so a run per estimate is the rate.
+    const LoopTrigger wake = add_loop(ctx.executor, "guidance", p.loop, [this](std::int64_t t) { tick(t); });
+    if (p.loop.event()) state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
+    ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.loop.rate_hz, p.guidance.controller,
                   p.ownership_strength, p.flightplan_file.empty() ? "" : ", flightplan " + p.flightplan_file);
   }
 
@@ -343,10 +338,8 @@ class GuidanceNode {
 namespace swiftlet {
 
 int guidance_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<guidance::GuidanceNodeParams>(argc, argv, "guidance", "swiftlet guidance (bang-bang MPC or PID)",
-                                                     [](ComponentContext& ctx, const guidance::GuidanceNodeParams& p) {
-                                                       return std::make_unique<guidance::GuidanceNode>(ctx, p);
-                                                     }, hosted);
+  return component_main<guidance::GuidanceNode, guidance::GuidanceNodeParams>(argc, argv, hosted, "guidance",
+                                                                              "swiftlet guidance (bang-bang MPC or PID)");
 }
 
 }  // namespace swiftlet

@@ -1,4 +1,5 @@
 #pragma once
+#include "common/loop_params.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/params.hpp"
 
@@ -21,15 +22,13 @@ struct UntrustedParams {
 
 /// Parameters of the guidance process: the controllers' plus how the node feeds them.
 struct GuidanceNodeParams {
-  double rate_hz = 512.0;                 // Hz, control loop rate
-  std::string trigger = "periodic";       // "periodic" (poll at rate_hz) or "event" (on each estimator/state)
+  LoopParams loop{512.0};                 // control loop: rate_hz, trigger, ownership_lease_s
   std::string flightplan_file;            // flightplan flown from the start; empty: wait for mission/flightplan
   std::string vehicle_file = vehicle::kDefaultVehicleFile;  // the vehicle guidance models
   std::string transition_file;            // bangbang-comp's fit; empty: the vehicle's, <vehicle stem>.transition.yaml beside it
   double state_timeout_s = 0.1;           // s, without a fresher estimate no setpoint is published
   int vehicle_id = 0;                     // AttitudeSetpoint.vehicle_id: the vehicle the setpoints are for
   int ownership_strength = 20;            // exclusive-ownership strength of the setpoint writer
-  double ownership_lease_s = 0.02;        // s, an estimator silent this long loses estimator/state
   double peer_wait_s = 0.0;               // s, how long a starting guidance listens for a peer's progress (hot standby)
   MissionParams mission;
   UntrustedParams untrusted;
@@ -37,9 +36,9 @@ struct GuidanceNodeParams {
 
   template <class V>
   void visit(V& v) {
-    v.number("rate_hz", rate_hz, 10.0, 4000.0, "Hz, control loop rate");
-    v.choice("trigger", trigger, {"periodic", "event"},
-             "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way");
+    loop.visit(v, {"rate_hz", 10.0, 4000.0, "Hz, control loop rate",
+                   "periodic: run at the rate on the newest inputs; event: run on each estimator/state arrival (real time; at most 4x the rate, and at the rate without input), which removes the wait for the next tick. Lockstep runs periodic either way",
+                   "s, an estimator not heard for this long loses estimator/state to the next strongest (hot standby)"});
     v.text("flightplan_file", flightplan_file, "flightplan YAML flown from the start; empty: wait for the topic");
     v.text("vehicle_file", vehicle_file, "vehicle file the prediction, altitude feedforward and limits are built from");
     v.text("transition_file", transition_file,
@@ -48,8 +47,6 @@ struct GuidanceNodeParams {
     v.number("vehicle_id", vehicle_id, 0, 1 << 30, "vehicle the setpoints are for (AttitudeSetpoint.vehicle_id)");
     v.number("ownership_strength", ownership_strength, 0, 1 << 30,
              "exclusive-ownership strength of guidance/attitude_setpoint (primary 20, standby 10)");
-    v.number("ownership_lease_s", ownership_lease_s, 0.001, 5.0,
-             "s, an estimator not heard for this long loses estimator/state to the next strongest (hot standby)");
     v.number("peer_wait_s", peer_wait_s, 0.0, 5.0,
              "s a starting guidance listens to guidance/status for another guidance flying the same flightplan, "
              "to continue at its waypoint (a restarted hot standby) instead of starting over; 0: never");

@@ -120,10 +120,8 @@ class MocapNode {
 namespace swiftlet {
 
 int mocap_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<mocap::MocapNodeParams>(argc, argv, "mocap", "swiftlet Optitrack-like mocap source",
-                                               [](ComponentContext& ctx, const mocap::MocapNodeParams& p) {
-                                                 return std::make_unique<mocap::MocapNode>(ctx, p);
-                                               }, hosted);
+  return component_main<mocap::MocapNode, mocap::MocapNodeParams>(argc, argv, hosted, "mocap",
+                                                                  "swiftlet Optitrack-like mocap source");
 }
 
 }  // namespace swiftlet

@@ -104,10 +104,8 @@ class PlantNode {
 namespace swiftlet {
 
 int plant_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<sim::PlantNodeParams>(argc, argv, "plant", "swiftlet plant simulator",
-                                             [](ComponentContext& ctx, const sim::PlantNodeParams& p) {
-                                               return std::make_unique<sim::PlantNode>(ctx, p);
-                                             }, hosted);
+  return component_main<sim::PlantNode, sim::PlantNodeParams>(argc, argv, hosted, "plant",
+                                                              "swiftlet plant simulator");
 }
 
 }  // namespace swiftlet

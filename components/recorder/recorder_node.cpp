@@ -158,10 +158,8 @@ class RecorderNode {
 namespace swiftlet {
 
 int recorder_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<recorder::RecorderParams>(argc, argv, "recorder", "swiftlet recorder: every topic to SQLite",
-                                                 [](ComponentContext& ctx, const recorder::RecorderParams& p) {
-                                                   return std::make_unique<recorder::RecorderNode>(ctx, p);
-                                                 }, hosted);
+  return component_main<recorder::RecorderNode, recorder::RecorderParams>(argc, argv, hosted, "recorder",
+                                                                          "swiftlet recorder: every topic to SQLite");
 }
 
 }  // namespace swiftlet

@@ -6,11 +6,10 @@
 namespace swiftlet::launch {
 
 ComponentEntry component_entry(const std::string& executable) {
-  static const std::map<std::string, ComponentEntry> entries = {
-      {"plant", &plant_main},       {"mocap", &mocap_main},       {"estimator", &estimator_main},
-      {"guidance", &guidance_main}, {"attitude", &attitude_main}, {"recorder", &recorder_main}};
-  const auto it = entries.find(executable);
-  return it == entries.end() ? nullptr : it->second;
+  for (const auto& [name, entry] : component_entries()) {
+    if (name == executable) return entry;
+  }
+  return nullptr;
 }
 
 HostedComponent::HostedComponent(ComponentEntry entry, std::vector<std::string> argv) : argv_(std::move(argv)) {
