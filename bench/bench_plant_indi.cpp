@@ -23,7 +23,7 @@ void BM_IndiUpdate(benchmark::State& state) {
   ctrl.reset(Eigen::Vector4d::Constant(vp.hover_rotor_speed_radps()));
   AttitudeSetpoint sp;
   sp.q_sp_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
-  sp.thrust_N = vp.weight_N();
+  sp.thrust_n = vp.weight_n();
   const Eigen::Quaterniond q_WB(Eigen::AngleAxisd(0.1, Eigen::Vector3d(1.0, 2.0, 0.5).normalized()));
   Eigen::Vector3d gyro(0.1, -0.2, 0.05);
   for (auto _ : state) {
@@ -54,7 +54,7 @@ void BM_HarnessControlPeriod(benchmark::State& state) {
   c.p_start_WB = Eigen::Vector3d(0.0, 0.0, -1e6);  // far from the ground for the whole run
   swiftlet::tools::SimHarness harness(c);
   AttitudeSetpoint sp;
-  sp.thrust_N = c.vehicle.weight_N();
+  sp.thrust_n = c.vehicle.weight_n();
   double roll = 0.1;
   for (auto _ : state) {
     roll = -roll;  // a step every period keeps INDI and the rotors moving

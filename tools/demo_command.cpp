@@ -130,9 +130,9 @@ int run_demo(const DemoOptions& options) {
   }
 
   Node node(NodeOptions{"demo", domain, ""});
-  auto setpoint_pub = node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
-  auto truth_sub = node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
-  auto state_sub = node.subscriber<msg::StateEstimate>(topics::kState, "estimate", 0);
+  auto setpoint_pub = node.publisher(topics::kAttitudeSetpoint);
+  auto truth_sub = node.subscriber(topics::kTruth);
+  auto state_sub = node.subscriber(topics::kState, 0);
 
   auto child_died = [&]() -> std::string {
     for (auto& c : children) {
@@ -200,7 +200,7 @@ int run_demo(const DemoOptions& options) {
     msg::AttitudeSetpoint sp;
     sp.stamp_ns(static_cast<std::uint64_t>(now));
     sp.q_WB(to_array(q_d));
-    sp.thrust_n(altitude_hold_thrust_N(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_N(),
+    sp.thrust_n(altitude_hold_thrust_n(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_n(),
                                        p_WB.z(), v_WB_W.z(), seq.z_ref(t), q_WB));
     sp.w_WB_B_ff(nan_array<3>());
     sp.source("demo-steps");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/eigen_msg.hpp"
+#include "common/rotations.hpp"
 
 namespace swiftlet::tools {
 namespace {
@@ -37,11 +38,11 @@ FlightSample tick(const report::RunData& run, const report::Stamped<msg::Guidanc
   f.t_s = static_cast<double>(st.stamp_ns - run.t0_ns) * 1e-9;
   f.p_WB = to_eigen(x.p_WB());
   f.v_WB_W = to_eigen(x.v_WB_W());
-  const Eigen::Vector3d rpy = euler_zyx(to_quat(x.q_WB()));
+  const Eigen::Vector3d rpy = rpy_from_quaternion(to_quat(x.q_WB()));
   f.roll_rad = rpy.x();
   f.pitch_rad = rpy.y();
   f.yaw_rad = rpy.z();
-  const Eigen::Vector3d rpy_sp = euler_zyx(to_quat(sp.q_WB()));
+  const Eigen::Vector3d rpy_sp = rpy_from_quaternion(to_quat(sp.q_WB()));
   f.command.roll_rad = rpy_sp.x();
   f.command.pitch_rad = rpy_sp.y();
   f.command.yaw_rad = rpy_sp.z();

@@ -1,19 +1,12 @@
 #include "tools/sim_flight.hpp"
 
+#include "common/rotations.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 namespace swiftlet::tools {
-namespace {
-
-Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
-
-}  // namespace
-
 SimFlightConfig make_sim_flight_config(const sim::VehicleParams& vehicle, double max_tilt_deg,
                                        const std::string& controller) {
   SimFlightConfig c;
@@ -44,8 +37,8 @@ FlightSample SimFlight::step(const guidance::Target& target) {
     out.yaw_rad = gs.yaw_rad;
     out.command = guidance_->update(gs, target, out.t_s);
     attitude::AttitudeSetpoint sp;
-    sp.q_sp_WB = euler_zyx(out.command.yaw_rad, out.command.pitch_rad, out.command.roll_rad);
-    sp.thrust_N = out.command.thrust_n;
+    sp.q_sp_WB = quaternion_from_rpy(out.command.roll_rad, out.command.pitch_rad, out.command.yaw_rad);
+    sp.thrust_n = out.command.thrust_n;
     return sp;
   });
   return out;

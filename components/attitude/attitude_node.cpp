@@ -27,38 +27,35 @@ class AttitudeNode {
         p_(p),
         vehicle_(vehicle::load_vehicle_file(resolve_deploy_path(p.vehicle_file))),
         indi_(p.indi, vehicle_),
-        arbiter_(s_to_ns(p.ownership_lease_s)),
-        state_arbiter_(s_to_ns(p.ownership_lease_s)) {
+        arbiter_(s_to_ns(p.loop.ownership_lease_s)),
+        state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
     indi_.reset();
-    imu_sub_ = ctx.node.subscriber<msg::ImuSample>(topics::kImu, "sensor");
-    setpoint_sub_ = ctx.node.subscriber<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command");
+    imu_sub_ = ctx.node.subscriber(topics::kImu);
+    setpoint_sub_ = ctx.node.subscriber(topics::kAttitudeSetpoint);
     if (p.attitude_source == "truth") {
-      truth_sub_ = ctx.node.subscriber<msg::GroundTruth>(topics::kTruth, "sensor");
+      truth_sub_ = ctx.node.subscriber(topics::kTruth);
     } else {
-      state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
+      state_sub_ = ctx.node.subscriber(topics::kState);
     }
-    cmd_pub_ = ctx.node.publisher<msg::MotorCommand>(topics::kMotorCommand, "command");
-    if (p.trigger == "event") {
+    cmd_pub_ = ctx.node.publisher(topics::kMotorCommand);
+    const LoopTrigger wake = add_loop(ctx.executor, "attitude", p.loop, [this](std::int64_t t) { tick(t); });
+    if (p.loop.event()) {
       // tick() acts once per gyro sample, and once more for a setpoint made from a new mocap
       // sample. With the attitude from the estimator, the estimate made from an IMU sample
       // arrives just after that sample, so it is the event: running on the IMU sample would fly
       // every cycle on the previous estimate, one IMU period late.
-      const LoopTrigger wake = ctx.executor.add_triggered("attitude", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
-                                                          [this](std::int64_t t) { tick(t); });
       if (state_sub_) {
         state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
       } else {
         imu_sub_->on_sample([wake](const msg::ImuSample&) { wake.fire(); });
       }
       setpoint_sub_->on_sample([wake](const msg::AttitudeSetpoint&) { wake.fire(); });
-    } else {
-      ctx.executor.add_periodic("attitude", p.rate_hz, [this](std::int64_t t) { tick(t); });
     }
     ctx.log->info("{}; INDI effectiveness_scale {}, max tilt {} deg, G1 roll {:.5g} pitch {:.5g} yaw {:.5g} "
                   "rad/s^2 per rad/s (rotor 0)",
                   vehicle::summary(p.vehicle_file, vehicle_), p.indi.effectiveness_scale, indi_.params().max_tilt_deg,
                   indi_.params().g1_roll[0], indi_.params().g1_pitch[0], indi_.params().g1_yaw[0]);
-    ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.rate_hz, p.attitude_source,
+    ctx.log->info("INDI at {} Hz, attitude from {}, setpoint timeout {} s", p.loop.rate_hz, p.attitude_source,
                   p.setpoint_timeout_s);
   }
 
@@ -88,7 +85,7 @@ class AttitudeNode {
     }
     if (!is_unit_quaternion(q)) {
       if (stamp_ns != last_bad_attitude_ns_) {
-        ctx_.node.drops().add(truth_sub_ ? topics::kTruth : topics::kState, "bad-quaternion");
+        ctx_.node.drops().add(truth_sub_ ? topics::kTruth.name : topics::kState.name, "bad-quaternion");
         last_bad_attitude_ns_ = stamp_ns;
       }
       return false;
@@ -98,7 +95,7 @@ class AttitudeNode {
   }
 
   void take_setpoints(std::int64_t now_ns) {
-    const double max_thrust = vehicle_.max_collective_thrust_N();
+    const double max_thrust = vehicle_.max_collective_thrust_n();
     setpoint_sub_->drain([&](const msg::AttitudeSetpoint& s) {
       if (!all_finite(s.q_WB()) || !std::isfinite(s.thrust_n())) {
         ctx_.node.drops().add(topics::kAttitudeSetpoint, "nan");
@@ -113,14 +110,14 @@ class AttitudeNode {
     const auto owner = arbiter_.owner(now_ns);
     if (!owner) return;
     if (*owner != owner_) {
-      ctx_.log->info("{}: following {} (strength {}){}", topics::kAttitudeSetpoint, *owner, arbiter_.heard(*owner).strength,
+      ctx_.log->info("{}: following {} (strength {}){}", topics::kAttitudeSetpoint.name, *owner, arbiter_.heard(*owner).strength,
                      owner_.empty() ? "" : ", was " + owner_);
       owner_ = *owner;
     }
     const auto& heard = arbiter_.heard(*owner);
     const msg::AttitudeSetpoint& s = heard.sample;
     setpoint_.q_sp_WB = to_quat(s.q_WB()).normalized();
-    setpoint_.thrust_N = s.thrust_n();
+    setpoint_.thrust_n = s.thrust_n();
     setpoint_.w_ff_WB_B = all_finite(s.w_WB_B_ff()) ? to_eigen(s.w_WB_B_ff()) : Eigen::Vector3d::Zero();
     setpoint_origin_ns_ = s.origin_ns();
     last_setpoint_ns_ = heard.t_ns;
@@ -157,7 +154,7 @@ class AttitudeNode {
       ctx_.health.set(msg::HEALTH_DEGRADED, "sensor inputs stale: holding the last command");
       return;
     }
-    const double dt_s = last_imu_ns_ < 0 ? 1.0 / p_.rate_hz : ns_to_s(imu_stamp - last_imu_ns_);
+    const double dt_s = last_imu_ns_ < 0 ? 1.0 / p_.loop.rate_hz : ns_to_s(imu_stamp - last_imu_ns_);
     last_imu_ns_ = imu_stamp;
 
     msg::MotorCommand cmd;
@@ -176,7 +173,7 @@ class AttitudeNode {
       AttitudeSetpoint sp = setpoint_;
       if (stale) {
         const double cos_tilt = (q_WB * Eigen::Vector3d::UnitZ()).z();
-        sp = level_hover_setpoint(q_WB, failsafe_thrust_N(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
+        sp = level_hover_setpoint(q_WB, failsafe_thrust_n(p_.failsafe, stale_s, vehicle_.mass_kg, vehicle_.gravity_mps2,
                                                            vz_mps_, cos_tilt, vehicle_.drag_coefficient_kgps));
       }
       const Eigen::Vector3d w = to_eigen(imu->w_WB_B());
@@ -224,11 +221,8 @@ class AttitudeNode {
 namespace swiftlet {
 
 int attitude_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<attitude::AttitudeNodeParams>(
-      argc, argv, "attitude", "swiftlet INDI attitude loop",
-      [](ComponentContext& ctx, const attitude::AttitudeNodeParams& p) {
-        return std::make_unique<attitude::AttitudeNode>(ctx, p);
-      }, hosted);
+  return component_main<attitude::AttitudeNode, attitude::AttitudeNodeParams>(argc, argv, hosted, "attitude",
+                                                                              "swiftlet INDI attitude loop");
 }
 
 }  // namespace swiftlet

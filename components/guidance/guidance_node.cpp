@@ -7,6 +7,7 @@
 #include "common/eigen_msg.hpp"
 #include "common/ownership_arbiter.hpp"
 #include "common/paths.hpp"
+#include "common/rotations.hpp"
 #include "common/time.hpp"
 #include "components/guidance/controller.hpp"
 #include "components/guidance/flightplan_file.hpp"
@@ -156,36 +157,31 @@ void check_compensation_available(const Flightplan& plan, const GuidanceNodePara
 class GuidanceNode {
  public:
   GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p)
-      : ctx_(ctx), p_(with_vehicle(p, ctx)), supervisor_(supervisor_params(p_)), state_arbiter_(s_to_ns(p.ownership_lease_s)) {
+      : ctx_(ctx), p_(with_vehicle(p, ctx)), supervisor_(supervisor_params(p_)), state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
     if (!p.flightplan_file.empty()) {
       Flightplan plan = load_flightplan(resolve_deploy_path(p.flightplan_file));
       check_compensation_available(plan, p_);
       supervisor_.offer_plan(std::move(plan));
     }
-    state_sub_ = ctx.node.subscriber<msg::StateEstimate>(topics::kState, "estimate");
-    plan_sub_ = ctx.node.subscriber<msg::Flightplan>(topics::kFlightplan, "state");
-    setpoint_pub_ = ctx.node.publisher<msg::AttitudeSetpoint>(topics::kAttitudeSetpoint, "command", p.ownership_strength);
-    status_pub_ = ctx.node.publisher<msg::GuidanceStatus>(topics::kGuidanceStatus, "status");
+    state_sub_ = ctx.node.subscriber(topics::kState);
+    plan_sub_ = ctx.node.subscriber(topics::kFlightplan);
+    setpoint_pub_ = ctx.node.publisher(topics::kAttitudeSetpoint, p.ownership_strength);
+    status_pub_ = ctx.node.publisher(topics::kGuidanceStatus);
     if (supervisor_.listening()) {
       // Listening to peers is start-up work. The reader stays after it (no queue, so nothing to
       // drain): a loop may run on a DDS listener thread, where deleting a reader can deadlock.
       listening_ = true;
-      peer_sub_ = ctx.node.subscriber<msg::GuidanceStatus>(topics::kGuidanceStatus, "sensor", 0);
+      peer_sub_ = ctx.node.subscriber(topics::kGuidanceStatus, 0);
       peer_sub_->on_sample([this](const msg::GuidanceStatus& st) {
         if (st.writer().to_string() == ctx_.node.name().substr(0, 31) || st.plan_id() == 0) return;
         std::lock_guard lock(peer_mutex_);
         if (listening_) heard_ = from_msg(st);
       });
     }
-    if (p.trigger == "event") {
-      // Each estimate is acted on once (the supervisor checks its seq), so a run per estimate is the rate.
-      const LoopTrigger wake = ctx.executor.add_triggered("guidance", p.rate_hz, kEventMaxRateFactor * p.rate_hz,
-                                                          [this](std::int64_t t) { tick(t); });
-      state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
-    } else {
-      ctx.executor.add_periodic("guidance", p.rate_hz, [this](std::int64_t t) { tick(t); });
-    }
-    ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.rate_hz, p.guidance.controller,
+    // Each estimate is acted on once (the supervisor checks its seq), so a run per estimate is the rate.
+    const LoopTrigger wake = add_loop(ctx.executor, "guidance", p.loop, [this](std::int64_t t) { tick(t); });
+    if (p.loop.event()) state_sub_->on_sample([wake](const msg::StateEstimate&) { wake.fire(); });
+    ctx.log->info("guidance at {} Hz, default controller {}, strength {}{}", p.loop.rate_hz, p.guidance.controller,
                   p.ownership_strength, p.flightplan_file.empty() ? "" : ", flightplan " + p.flightplan_file);
   }
 
@@ -194,7 +190,7 @@ class GuidanceNode {
     plan_sub_->drain([&](const msg::Flightplan& m) {
       if (const std::string err = supervisor_.offer_plan(from_msg(m)); !err.empty()) {
         ctx_.node.drops().add(topics::kFlightplan, "invalid");
-        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan, m.plan_id(), err);
+        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan.name, m.plan_id(), err);
       }
     });
   }
@@ -259,9 +255,7 @@ class GuidanceNode {
 
   void publish_setpoint(std::int64_t now_ns, const msg::StateEstimate& state, const Step& step) {
     const GuidanceOutput& out = step.out;
-    const Eigen::Quaterniond q_sp = Eigen::AngleAxisd(out.yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(out.pitch_rad, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(out.roll_rad, Eigen::Vector3d::UnitX());
+    const Eigen::Quaterniond q_sp = quaternion_from_rpy(out.roll_rad, out.pitch_rad, out.yaw_rad);
     msg::AttitudeSetpoint sp;
     sp.vehicle_id(static_cast<std::uint32_t>(p_.vehicle_id));
     sp.stamp_ns(static_cast<std::uint64_t>(now_ns));
@@ -333,10 +327,8 @@ class GuidanceNode {
 namespace swiftlet {
 
 int guidance_main(int argc, char** argv, Hosted* hosted) {
-  return run_component<guidance::GuidanceNodeParams>(argc, argv, "guidance", "swiftlet guidance (bang-bang MPC or PID)",
-                                                     [](ComponentContext& ctx, const guidance::GuidanceNodeParams& p) {
-                                                       return std::make_unique<guidance::GuidanceNode>(ctx, p);
-                                                     }, hosted);
+  return component_main<guidance::GuidanceNode, guidance::GuidanceNodeParams>(argc, argv, hosted, "guidance",
+                                                                              "swiftlet guidance (bang-bang MPC or PID)");
 }
 
 }  // namespace swiftlet

@@ -2,6 +2,7 @@
 // The attitude tests' loop in the simulation harness (tools/sim_harness.hpp): plant (RK4,
 // 2048 Hz) <- INDI (512 Hz) <- noisy IMU, on simulated time; the attitude fed back is the true one.
 
+#include "common/rotations.hpp"
 #include "tools/sim_harness.hpp"
 
 #include <Eigen/Geometry>
@@ -14,17 +15,6 @@ namespace swiftlet::attitude::testing {
 
 inline constexpr double kControlDt = 1.0 / 512.0;  // s
 inline constexpr int kPlantSubsteps = 4;             // plant at 2048 Hz
-
-inline Eigen::Quaterniond euler_zyx(double yaw, double pitch, double roll) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-}
-
-/// ZYX Euler angles (roll, pitch, yaw), rad.
-inline Eigen::Vector3d euler_rpy(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
-}
 
 /// Gains of the default IndiParams, with G1 and G2 scaled by `effectiveness_scale`.
 inline IndiParams scaled_params(double effectiveness_scale) {
@@ -55,7 +45,7 @@ class ClosedLoop {
       const IndiOutput out = harness_.step([&](const tools::HarnessTick&) { return setpoint(t); });
       const sim::PlantState& x = harness_.plant().state();
       tr.t_s.push_back(t + kControlDt);
-      tr.rpy.push_back(euler_rpy(x.q_WB));
+      tr.rpy.push_back(rpy_from_quaternion(x.q_WB));
       tr.q_WB.push_back(x.q_WB);
       tr.status.push_back(out.status);
     }

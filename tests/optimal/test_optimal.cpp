@@ -87,7 +87,7 @@ TEST(Optimal, RigidBodyIsSlowerThanThePointMassAndEndsInAHover) {
   EXPECT_NEAR(end.x(7), 0.0, 1e-9);  // level
   for (const Sample& smp : b.samples) {
     EXPECT_LE(std::abs(smp.u(2) * std::cos(smp.x(6))), v.max_roll_pitch_rate_radps() + 1e-6);
-    EXPECT_LE(smp.u(0), v.max_collective_thrust_N() + 1e-6);
+    EXPECT_LE(smp.u(0), v.max_collective_thrust_n() + 1e-6);
   }
 }
 

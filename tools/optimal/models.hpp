@@ -94,8 +94,8 @@ struct RigidBodyModel {
   double k_per_s = 1.0;            // 1/s, Cd / m
   double heading_rad = 0.0;        // rad, yaw, held
   double max_tilt_rad = 1.0;       // rad, |phi| and |theta|
-  double min_thrust_N = 0.0;       // N, 4 k w_min^2
-  double max_thrust_N = 1.0;       // N, 4 k w_max^2
+  double min_thrust_n = 0.0;       // N, 4 k w_min^2
+  double max_thrust_n = 1.0;       // N, 4 k w_max^2
   double max_rate_radps = 1.0;     // rad/s, |p| and |q|
 
   /// From the vehicle file as it is: the plant's own constants.
@@ -106,8 +106,8 @@ struct RigidBodyModel {
     m.k_per_s = v.drag_coefficient_kgps / v.mass_kg;
     m.heading_rad = heading_rad;
     m.max_tilt_rad = v.max_tilt_rad();
-    m.min_thrust_N = 4.0 * v.rotor_thrust_coefficient * v.rotor_speed_min_radps * v.rotor_speed_min_radps;
-    m.max_thrust_N = v.max_collective_thrust_N();
+    m.min_thrust_n = 4.0 * v.rotor_thrust_coefficient * v.rotor_speed_min_radps * v.rotor_speed_min_radps;
+    m.max_thrust_n = v.max_collective_thrust_n();
     m.max_rate_radps = v.max_roll_pitch_rate_radps();
     return m;
   }
@@ -140,7 +140,7 @@ struct RigidBodyModel {
     return {};
   }
   Bounds input_bounds(int i) const {
-    if (i == 0) return {min_thrust_N, max_thrust_N};
+    if (i == 0) return {min_thrust_n, max_thrust_n};
     if (i == 1) return {-max_rate_radps, max_rate_radps};
     return {-max_rate_radps / std::cos(max_tilt_rad), max_rate_radps / std::cos(max_tilt_rad)};  // the path bound is exact
   }
@@ -149,7 +149,7 @@ struct RigidBodyModel {
   static std::array<const char*, kStates> state_names() {
     return {"p_N_m", "p_E_m", "p_D_m", "v_N_mps", "v_E_mps", "v_D_mps", "roll_rad", "pitch_rad"};
   }
-  static std::array<const char*, kInputs> input_names() { return {"thrust_N", "roll_rate_radps", "pitch_rate_radps"}; }
+  static std::array<const char*, kInputs> input_names() { return {"thrust_n", "roll_rate_radps", "pitch_rate_radps"}; }
 };
 
 }  // namespace swiftlet::optimal
