@@ -28,6 +28,11 @@ target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission sw
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
+# Sweeps: the plan of launches, running them side by side, jobs for other engines, the table.
+add_library(swiftlet_sweep STATIC sweep/sweep_plan.cpp sweep/sweep_pool.cpp sweep/sweep_emit.cpp sweep/sweep_table.cpp)
+target_link_libraries(swiftlet_sweep PUBLIC swiftlet_common swiftlet_report nlohmann_json::nlohmann_json swiftlet_root_include
+  PRIVATE swiftlet_warnings)
+
 # The in-process simulation harness (plant + IMU + INDI, with mocap and the estimator when asked
 # for; no DDS), shared by the tools, the tests and the benchmarks.
 add_library(swiftlet_sim_harness STATIC sim_harness.cpp)
@@ -42,7 +47,7 @@ target_link_libraries(swiftlet_sim_flight PUBLIC swiftlet_sim_harness swiftlet_g
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp
   report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
-target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sim_flight swiftlet_common swiftlet_sim
+target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sweep swiftlet_sim_flight swiftlet_common swiftlet_sim
   swiftlet_guidance swiftlet_warnings)
 
 # The topic tools: `swiftlet topic list|hz|delay|echo` on a running launch.

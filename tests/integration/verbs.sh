@@ -14,7 +14,7 @@ check() {  # what, command...
 
 # sweep: 2 x 2
 "$cli" sweep "$src/deploy/scenarios/forward.yaml" --param guidance.guidance.model.drag_scale=1,2 \
-  --controller bangbang --controller pid --compose --domain "$domain" --out "$out/sweep" \
+  --controller bangbang --controller pid --compose --jobs 1 --domain "$domain" --out "$out/sweep" \
   --metric "legs[-1].time_of_arrival_s" >"$out/sweep.log" 2>&1
 rc=$?
 check "sweep: exit 0 (got $rc; $out/sweep.log)" test "$rc" -eq 0
