@@ -98,7 +98,12 @@ int run_sweep(const SweepCommand& c) {
   std::ofstream(out + "/" + sweep::kManifestFile) << sweep::plan_to_json(plan).dump(2) << "\n";
   std::cerr << "sweep: " << plan.runs.size() << " runs, " << c.jobs << " at a time on DDS domains " << pool.base_domain
             << "-" << pool.base_domain + c.jobs - 1 << " -> " << report::display_path(out) << "\n";
-  if (const int rc = sweep::run_pool(plan, out, pool); rc != 0) return rc;
+  try {
+    if (const int rc = sweep::run_pool(plan, out, pool); rc != 0) return rc;
+  } catch (const std::exception& e) {
+    std::cerr << "sweep: " << e.what() << "\n";
+    return 1;
+  }
   return summarise(sweep::tabulate_sweep(plan, out), plan.runs.size());
 }
 

@@ -172,8 +172,9 @@ add_test(NAME integration.verbs.sweep_and_report
 set_tests_properties(integration.verbs.sweep_and_report PROPERTIES LABELS integration TIMEOUT 300)
 
 # sweep --jobs 1 and 2 give the same table; --emit's job list run by GNU parallel and --collect
-# give it too; the Slurm script is valid and runs each task's line (domains 213-217).
+# give it too; the Slurm script is valid and runs each task's line (domains 215-219: above the
+# ephemeral port range, unlike 101-214).
 add_test(NAME integration.sweep.jobs_emit_collect
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_jobs.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
-    ${CMAKE_BINARY_DIR}/test-runs/sweep-jobs 213)
+    ${CMAKE_BINARY_DIR}/test-runs/sweep-jobs 215)
 set_tests_properties(integration.sweep.jobs_emit_collect PROPERTIES LABELS integration TIMEOUT 600)

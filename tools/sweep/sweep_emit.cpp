@@ -17,7 +17,8 @@ std::string command_line(const std::vector<std::string>& argv) {
 }
 
 // A job array of one task per run. Each task's command is spelled out, so the script is all a
-// compute node needs besides the install; tasks that share a node fly on different DDS domains.
+// compute node needs besides the install; tasks that share a node fly on different DDS domains,
+// all below the ephemeral port range (common/domain_ports.hpp).
 std::string slurm_script(const SweepPlan& plan, const std::string& dir) {
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -28,7 +29,7 @@ std::string slurm_script(const SweepPlan& plan, const std::string& dir) {
     << "#SBATCH --output=" << dir << "/logs/run-%a.log\n"
     << "set -euo pipefail\n"
     << "task=\"${SLURM_ARRAY_TASK_ID:?not a Slurm array task}\"\n"
-    << "export SWIFTLET_DOMAIN=\"$(( ${SWIFTLET_DOMAIN_BASE:-1} + task % 200 ))\"\n"
+    << "export SWIFTLET_DOMAIN=\"$(( ${SWIFTLET_DOMAIN_BASE:-1} + task % 100 ))\"\n"
     << "case \"$task\" in\n";
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
     s << "  " << i << ") job=(" << command_line(plan.runs[i].argv) << ") ;;\n";
