@@ -181,3 +181,11 @@ add_test(NAME integration.verbs.fit_transition_from_recording
     ${CMAKE_BINARY_DIR}/test-runs/fit-from-recording ${domain})
 set_tests_properties(integration.verbs.fit_transition_from_recording PROPERTIES LABELS integration TIMEOUT 300)
 swiftlet_domain_lock(integration.verbs.fit_transition_from_recording ${domain})
+
+# sweep --jobs 1 and 2 give the same table; --emit's job list run by GNU parallel and --collect
+# give it too; the Slurm script is valid and runs each task's line (domains 215-219: above the
+# ephemeral port range, unlike 101-214).
+add_test(NAME integration.sweep.jobs_emit_collect
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_jobs.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/sweep-jobs 215)
+set_tests_properties(integration.sweep.jobs_emit_collect PROPERTIES LABELS integration TIMEOUT 600)
