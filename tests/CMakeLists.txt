@@ -2,11 +2,30 @@
 #
 # SWIFTLET_RANDOM_COUNT (environment) sets the case count of seeded randomized suites.
 
+# Flights in tests leave out the time-optimal references of their metrics (docs/optimal.md): on
+# a fresh machine the first solve of each leg geometry and vehicle costs seconds (the plant model
+# up to minutes), which over the suite's flights adds many minutes. The gap has tests of its own
+# (label optimal), which keep it. A test suite that flies passes FLIES to swiftlet_gtest; a
+# folder of flight tests calls swiftlet_flights_without_gap() at its end.
+set(swiftlet_no_gap SWIFTLET_OPTIMAL_GAP=off)
 function(swiftlet_gtest name)
-  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(A "FLIES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} GTest::gtest GTest::gtest_main swiftlet_warnings swiftlet_root_include)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  if(A_FLIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit ENVIRONMENT ${swiftlet_no_gap})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+  endif()
+endfunction()
+function(swiftlet_flights_without_gap)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t ${tests})
+    get_property(labels TEST ${t} PROPERTY LABELS)
+    if(NOT "optimal" IN_LIST labels)
+      set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT ${swiftlet_no_gap})
+    endif()
+  endforeach()
 endfunction()
 
 # DDS domains for test flights. Domains 101-214 put their UDP ports into Linux's ephemeral

@@ -1,5 +1,5 @@
 # Integration tests: real processes over DDS, each on its own domain id (tests/README.md).
-swiftlet_gtest(test_processes SOURCES test_processes.cpp LIBS swiftlet_common)
+swiftlet_gtest(test_processes FLIES SOURCES test_processes.cpp LIBS swiftlet_common)
 target_compile_definitions(test_processes PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(test_processes swiftlet_plant swiftlet_attitude_node swiftlet_mocap_node swiftlet_cli)
 
@@ -79,8 +79,7 @@ add_test(NAME scenario.realtime_smoke
     --domain 53 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_smoke)
 # Real-time flights run alone: beside two lockstep launches (scenario.determinism) on the 2-core
 # CI machine, the smoke flight's loops were starved to half rate and it crashed on take-off.
-# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
-set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
+set_tests_properties(scenario.realtime_smoke PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Real time, event-driven: the estimator publishes on mocap, attitude re-solves for setpoints
 # from new mocap samples, bodies run inline on the listener threads; the flight still meets the
@@ -89,11 +88,10 @@ add_test(NAME scenario.realtime_event
   COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml --realtime --quiet
     --set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event
     --domain 72 --out ${CMAKE_BINARY_DIR}/test-runs/realtime_event)
-# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
-set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
+set_tests_properties(scenario.realtime_event PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Ctrl-C and a crashing component leave no process behind (domains 54-55).
-swiftlet_gtest(test_launch SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
+swiftlet_gtest(test_launch FLIES SOURCES test_launch.cpp LIBS swiftlet_common nlohmann_json::nlohmann_json)
 target_compile_definitions(test_launch PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_launch swiftlet_cli)
@@ -106,7 +104,7 @@ add_dependencies(test_plan_verb swiftlet_cli)
 
 # The topic tools: YAML printer and profile inference, then list/hz/delay/echo on a real
 # launch (domains 56-59).
-swiftlet_gtest(test_topic_tools SOURCES test_topic_tools.cpp LIBS swiftlet_topic)
+swiftlet_gtest(test_topic_tools FLIES SOURCES test_topic_tools.cpp LIBS swiftlet_topic)
 target_compile_definitions(test_topic_tools PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   SWIFTLET_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_topic_tools swiftlet_cli)
@@ -140,8 +138,7 @@ set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TI
 add_test(NAME scenario.ctl
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ctl.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}/deploy/scenarios/hot-standby.yaml
     ${CMAKE_BINARY_DIR}/test-runs/ctl 70)
-# A first solve of the time-optimal references (docs/optimal.md) could take most of the timeout.
-set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT SWIFTLET_OPTIMAL_GAP=off)
+set_tests_properties(scenario.ctl PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Hot-standby estimator in lockstep (domain 71): the primary estimator is killed mid-leg and the
 # standby's estimate is followed; the flight completes.
@@ -189,3 +186,5 @@ add_test(NAME integration.sweep.jobs_emit_collect
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_jobs.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
     ${CMAKE_BINARY_DIR}/test-runs/sweep-jobs 215)
 set_tests_properties(integration.sweep.jobs_emit_collect PROPERTIES LABELS integration TIMEOUT 600)
+
+swiftlet_flights_without_gap()

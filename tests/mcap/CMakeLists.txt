@@ -13,3 +13,5 @@ endfunction()
 swiftlet_mcap_test(rectangle 94 95)
 swiftlet_mcap_test(failover 96)
 swiftlet_mcap_test(bad-input 97)
+
+swiftlet_flights_without_gap()

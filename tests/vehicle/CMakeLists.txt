@@ -54,3 +54,5 @@ add_test(NAME vehicle.launch_refusals_and_user_vehicle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/refusals.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
     ${CMAKE_BINARY_DIR}/test-runs/vehicles/refusals 19)
 set_tests_properties(vehicle.launch_refusals_and_user_vehicle PROPERTIES LABELS vehicle TIMEOUT 300)
+
+swiftlet_flights_without_gap()
