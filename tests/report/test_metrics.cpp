@@ -339,3 +339,17 @@ TEST(Summary, LegsAndLapsShowTheirTimeOptimalReferences) {
 
 }  // namespace
 }  // namespace swiftlet::report
+
+namespace swiftlet::report {
+namespace {
+
+TEST(Summary, OptimumSummaryGivesBothLevelsAndTheirRatios) {
+  const nlohmann::json lap = nlohmann::json::parse(R"({"lap": 0, "lap_time_s": 4.9, "optimal": {
+      "point-mass": {"ratio": 1.5009, "status": "optimal", "time_s": 3.2660},
+      "rigid-body": {"ratio": null, "status": "infeasible", "time_s": null}}})");
+  EXPECT_EQ(optimum_summary(lap), "a 3.27 s (x1.50), b - (infeasible)");
+  EXPECT_EQ(optimum_summary(nlohmann::json::parse(R"({"lap": 0})")), "");
+}
+
+}  // namespace
+}  // namespace swiftlet::report

@@ -311,12 +311,13 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
          "instant guidance counted it reached (<i>guidance</i>: guidance/status moved on or reported the plan done). "
          "Overshoot: the farthest past that plane from the arrival to the end of the leg, 0 for an approach that "
          "never crosses it. Velocity error: |speed - waypoint speed| at the arrival. A leg never reached has no "
-         "arrival and says why. Definitions: docs/metrics.md.</p>\n";
+         "arrival and says why. Definitions: docs/metrics.md. Time-optimal: the minimum time of the leg (a: the guidance's point-mass model, b: "
+         "the plant's rigid-body model) and the flown time over it (docs/optimal.md).</p>\n";
     const char* cols[] = {"from", "to", "lap", "start_s", "length_m", "time_of_arrival_s", "arrival_by",
                           "overshoot_m", "velocity_error_mps", "min_distance_m"};
     h << "<table>\n<tr>";
     for (const char* c : cols) h << "<th>" << c << "</th>";
-    h << "</tr>\n";
+    h << "<th class=\"l\">time-optimal: a, b (flown / optimal)</th></tr>\n";
     for (const auto& l : legs) {
       h << "<tr>";
       for (const char* c : cols) {
@@ -327,7 +328,7 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
           h << "<td>" << cell(v) << "</td>";
         }
       }
-      h << "</tr>\n";
+      h << "<td class=\"l\">" << html_escape(optimum_summary(l)) << "</td></tr>\n";
     }
     h << "</table>\n";
   } else {
@@ -339,7 +340,8 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   h << "<h2>Laps</h2>\n";
   const json laps = get(m, "laps");
   if (laps.is_array() && !laps.empty()) {
-    h << "<table>\n<tr><th>lap</th><th>lap_time_s</th><th class=\"l\">min_distance_m per waypoint</th></tr>\n";
+    h << "<table>\n<tr><th>lap</th><th>lap_time_s</th><th class=\"l\">min_distance_m per waypoint</th>"
+         "<th class=\"l\">time-optimal: a, b (flown / optimal)</th></tr>\n";
     for (const auto& l : laps) {
       std::string mins;
       const json md = get(l, "min_distance_m");
@@ -347,7 +349,7 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
         for (const auto& d : md) mins += (mins.empty() ? "" : ", ") + cell(d);
       }
       h << "<tr><td>" << cell(get(l, "lap")) << "</td><td>" << cell(get(l, "lap_time_s")) << "</td><td class=\"l\">" << mins
-        << "</td></tr>\n";
+        << "</td><td class=\"l\">" << html_escape(optimum_summary(l)) << "</td></tr>\n";
     }
     h << "</table>\n";
   } else {

@@ -401,21 +401,10 @@ json field(const json& o, const char* key) { return o.is_object() && o.contains(
 
 std::string text_or(const json& v, const std::string& fallback) { return v.is_string() ? v.get<std::string>() : fallback; }
 
-// ", optimum a 1.41 s (x0.90), b 1.50 s (x0.85)": the time-optimal references of a leg or a
-// lap (docs/optimal.md) and the flown time over each; "" without them.
+// ", optimum a 1.41 s (x0.90), b 1.50 s (x0.85)" for the summary lines; "" without references.
 std::string optimum_text(const json& item) {
-  const json o = field(item, "optimal");
-  if (!o.is_object()) return "";
-  std::string text;
-  for (const auto& [level, tag] : {std::pair<const char*, const char*>{"point-mass", "a"}, {"rigid-body", "b"}}) {
-    const json e = field(o, level);
-    if (!e.is_object()) continue;
-    text += text.empty() ? ", optimum " : ", ";
-    text += std::string(tag) + " " + format_value(field(e, "time_s"), 2, "s");
-    if (field(e, "ratio").is_number()) text += " (x" + format_value(field(e, "ratio"), 2, "") + ")";
-    if (!field(e, "time_s").is_number()) text += " (" + text_or(field(e, "status"), "no status") + ")";
-  }
-  return text;
+  const std::string text = optimum_summary(item);
+  return text.empty() ? "" : ", optimum " + text;
 }
 
 std::string leg_line(const json& leg) {
@@ -511,6 +500,21 @@ std::string format_summary(const json& m) {
     out << "\n";
   }
   return out.str();
+}
+
+std::string optimum_summary(const json& item) {
+  const json o = item.is_object() && item.contains("optimal") ? item["optimal"] : json();
+  if (!o.is_object()) return "";
+  std::string text;
+  for (const auto& [level, tag] : {std::pair<const char*, const char*>{"point-mass", "a"}, {"rigid-body", "b"}}) {
+    const json e = o.contains(level) ? o[level] : json();
+    if (!e.is_object()) continue;
+    const json t = e.contains("time_s") ? e["time_s"] : json(), r = e.contains("ratio") ? e["ratio"] : json();
+    text += (text.empty() ? "" : ", ") + std::string(tag) + " " + format_value(t, 2, "s");
+    if (r.is_number()) text += " (x" + format_value(r, 2, "") + ")";
+    if (!t.is_number()) text += " (" + (e.contains("status") && e["status"].is_string() ? e["status"].get<std::string>() : std::string("no status")) + ")";
+  }
+  return text;
 }
 
 }  // namespace swiftlet::report

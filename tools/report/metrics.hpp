@@ -39,6 +39,10 @@ nlohmann::json metric_at(const nlohmann::json& metrics, const std::string& path)
 /// their units and a dash with the reason where a figure is missing. Lines end in '\n'.
 std::string format_summary(const nlohmann::json& metrics);
 
+/// A leg's or lap's time-optimal references (docs/optimal.md), "a 1.41 s (x0.90), b 1.50 s
+/// (x0.85)": a the guidance's model, b the plant's, each with the flown time over it; "" without.
+std::string optimum_summary(const nlohmann::json& leg_or_lap);
+
 /// A number rounded to `digits` decimals with its unit ("1.32 s"), or "-" for null.
 std::string format_value(const nlohmann::json& v, int digits, const std::string& unit);
 
