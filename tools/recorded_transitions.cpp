@@ -5,21 +5,12 @@
 
 #include "common/eigen_msg.hpp"
 #include "common/rotations.hpp"
+#include "components/guidance/mode_msg.hpp"
 
 namespace swiftlet::tools {
 namespace {
 
 namespace g = swiftlet::guidance;
-
-g::Mode mode_of(msg::GuidanceMode m) {
-  switch (m) {
-    case msg::GUIDANCE_ACCELERATE: return g::Mode::Accelerate;
-    case msg::GUIDANCE_TRANSITION: return g::Mode::Transition;
-    case msg::GUIDANCE_BRAKE: return g::Mode::Brake;
-    case msg::GUIDANCE_PID: return g::Mode::Pid;
-    default: return g::Mode::Hold;
-  }
-}
 
 // The sample of `v` (sorted by stamp) nearest to t_ns; v must not be empty.
 template <class T>
@@ -47,7 +38,7 @@ FlightSample tick(const report::RunData& run, const report::Stamped<msg::Guidanc
   f.command.pitch_rad = rpy_sp.y();
   f.command.yaw_rad = rpy_sp.z();
   f.command.thrust_n = sp.thrust_n();
-  f.command.status.mode = mode_of(st.msg.mode());
+  f.command.status.mode = g::mode_from_msg(st.msg.mode());
   f.command.status.axis = st.msg.saturated_axis() == 'y' ? g::Axis::Y : g::Axis::X;
   f.command.status.saturation_angle_rad = st.msg.saturation_angle_rad();
   return f;

@@ -9,6 +9,7 @@
 #include "common/paths.hpp"
 #include "common/rotations.hpp"
 #include "common/time.hpp"
+#include "components/guidance/mode_msg.hpp"
 #include "components/guidance/controller.hpp"
 #include "components/guidance/flightplan_file.hpp"
 #include "components/guidance/guidance_node_params.hpp"
@@ -40,17 +41,6 @@ Flightplan from_msg(const msg::Flightplan& m) {
     p.waypoints.push_back(wp);
   }
   return p;
-}
-
-msg::GuidanceMode to_msg(Mode m) {
-  switch (m) {
-    case Mode::Accelerate: return msg::GUIDANCE_ACCELERATE;
-    case Mode::Transition: return msg::GUIDANCE_TRANSITION;
-    case Mode::Brake: return msg::GUIDANCE_BRAKE;
-    case Mode::Pid: return msg::GUIDANCE_PID;
-    case Mode::Hold: return msg::GUIDANCE_HOLD;
-  }
-  return msg::GUIDANCE_HOLD;
 }
 
 // The parameters with the guidance model built from the vehicle file (and the deliberate model
