@@ -3,6 +3,7 @@
 // topic name and QoS profile name (profiles from deploy/dds/swiftlet_qos.xml).
 
 #include "common/drop_counter.hpp"
+#include "common/lockstep_release.hpp"
 #include "common/messages.hpp"
 #include "common/topics.hpp"
 
@@ -311,6 +312,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
     std::vector<Sourced> ready;  // every reader is released every tick, mostly with nothing ready
     {
       std::lock_guard lock(mutex_);
+      if (count) order_for_release(pending_, *count > released_ ? static_cast<std::size_t>(*count - released_) : 0);
       while (!pending_.empty() && (!count || released_ < *count)) {
         ready.push_back(std::move(pending_.front()));
         pending_.pop_front();

@@ -2,6 +2,10 @@
 // tick, sees exactly the samples published from its first tick on, and leaves after the tick it
 // acknowledged; the others never miss a sample. Domain 24 (tests/README.md).
 #include "common/lockstep.hpp"
+#include "common/lockstep_release.hpp"
+
+#include <deque>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -114,3 +118,43 @@ TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
 }
 
 }  // namespace
+
+namespace {
+
+struct Arrived {
+  char writer;
+  int seq;
+  std::int64_t source_ns;
+};
+
+std::string order(const std::deque<Arrived>& pending, std::size_t n) {
+  std::string s;
+  for (std::size_t i = 0; i < n && i < pending.size(); ++i) s += pending[i].writer + std::to_string(pending[i].seq);
+  return s;
+}
+
+}  // namespace
+
+// The failover flake of 2026-12-18: the restarted guidance's first setpoint of this tick came in
+// before the standby's of the tick before, and the attitude loop followed a different writer.
+TEST(LockstepRelease, ReleasesWhatWasPublishedFirstWhenANewerSampleOvertook) {
+  // a0 and b0 were published before the tick, a1 in it; a1 arrived before b0.
+  std::deque<Arrived> pending{{'a', 0, 100}, {'a', 1, 300}, {'b', 0, 200}};
+  swiftlet::order_for_release(pending, 2);
+  EXPECT_EQ(order(pending, 2), "a0b0");
+  EXPECT_EQ(order(pending, 3), "a0b0a1");
+}
+
+TEST(LockstepRelease, KeepsArrivalOrderWhenEverySampleOrNoneGoes) {
+  std::deque<Arrived> pending{{'b', 0, 200}, {'a', 0, 100}};
+  swiftlet::order_for_release(pending, 2);
+  EXPECT_EQ(order(pending, 2), "b0a0");
+  swiftlet::order_for_release(pending, 0);
+  EXPECT_EQ(order(pending, 2), "b0a0");
+}
+
+TEST(LockstepRelease, KeepsEachWritersOrderOnEqualClocks) {
+  std::deque<Arrived> pending{{'a', 0, 100}, {'a', 1, 100}, {'b', 0, 50}, {'a', 2, 400}};
+  swiftlet::order_for_release(pending, 3);
+  EXPECT_EQ(order(pending, 4), "b0a0a1a2");
+}
