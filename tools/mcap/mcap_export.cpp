@@ -214,31 +214,12 @@ int level_of(const std::string& kind) {
 
 std::vector<unsigned char> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
 
-}  // namespace
-
-const std::vector<std::string>& wall_clock_keys() {
-  static const std::vector<std::string> keys{"wall_time_s", "stepping_wall_s"};
-  return keys;
-}
-
-ExportResult export_run(const std::string& run_dir, const std::string& out_file, const ExportOptions& options) {
-  ExportResult r;
-  const std::string db = run_dir + "/recording.sqlite";
-  if (!fs::exists(db)) {
-    r.problems.push_back(db + ": no recording (give a run directory written by swiftlet launch); nothing written");
-    return r;
-  }
+// The recording opened read-only, or a copy of its pages present when it is cut short (salvage
+// names that copy, for the caller to remove). Null when neither opens; the problems say why.
+std::unique_ptr<recorder::Recording> open_recording(const std::string& db, std::map<std::string, std::string>& topic_types,
+                                                    std::string& salvage, ExportResult& r) {
   const std::string damage = damage_of(db);
   std::unique_ptr<recorder::Recording> rec;
-  std::map<std::string, std::string> topic_types;
-  std::string salvage;  // a copy of a cut-short recording, removed at the end
-  struct Remove {
-    std::string& path;
-    ~Remove() {
-      std::error_code ec;
-      if (!path.empty()) fs::remove(path, ec);
-    }
-  } remove_salvage{salvage};
   try {
     rec = std::make_unique<recorder::Recording>(db, recorder::Recording::Mode::ReadOnly);
     topic_types = rec->topics();
@@ -254,96 +235,92 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
     } catch (const std::exception&) {
       r.problems.push_back(std::string(e.what()) + (damage.empty() ? "" : " (SQLite's check: " + damage + ")") +
                            "; not a readable recording, nothing written");
-      return r;
+      return nullptr;
     }
   }
-  std::map<std::string, std::string> meta;
-  std::vector<recorder::Recording::Event> events;
-  try {
-    meta = rec->meta();
-  } catch (const std::exception& e) {
-    r.problems.push_back(db + ": the run's meta table cannot be read (" + e.what() + ")");
-  }
-  try {
-    events = rec->events();
-  } catch (const std::exception& e) {
-    r.problems.push_back(db + ": the run's events cannot be read (" + e.what() + ")");
-  }
-  const auto mode = meta.find("mode");
-  const bool lockstep = mode != meta.end() && mode->second == "lockstep";
-  const bool drop_wall = lockstep && !options.keep_wall_clock;
+  return rec;
+}
 
-  // Every topic's samples, decoded once to check them (and to learn the writer names).
-  std::vector<Topic> topics;
-  for (const auto& [name, type] : topic_types) {
-    Topic t{name, type, {}, {}, 0};
-    std::uint64_t expected = 0;
-    bool counted = true;
-    try {
-      expected = rec->count(name);
-    } catch (const std::exception&) {
-      counted = false;
-    }
-    if (!schema_text_of(type)) {
-      r.problems.push_back(name + ": type " + type + " has no IDL in idl/swiftlet/; its " + std::to_string(expected) +
+// One topic's samples, decoded once to check them (and to learn the writer names); false when
+// the topic is left out whole. Every sample that cannot be read is counted in r.left_out.
+bool load_topic(const recorder::Recording& rec, Topic& t, bool lockstep, bool keep_wall_clock, ExportResult& r) {
+  const std::string& name = t.name;
+  const std::string& type = t.type;
+  std::uint64_t expected = 0;
+  bool counted = true;
+  try {
+    expected = rec.count(name);
+  } catch (const std::exception&) {
+    counted = false;
+  }
+  if (!schema_text_of(type)) {
+    r.problems.push_back(name + ": type " + type + " has no IDL in idl/swiftlet/; its " + std::to_string(expected) +
+                         " samples are left out");
+    r.left_out += expected;
+    return false;
+  }
+  try {
+    if (!load_as(type, rec, t, lockstep, keep_wall_clock, RecordedTypes{})) {
+      r.problems.push_back(name + ": type " + type + " is not a type of this build; its " + std::to_string(expected) +
                            " samples are left out");
       r.left_out += expected;
-      continue;
+      return false;
     }
-    try {
-      if (!load_as(type, *rec, t, lockstep, options.keep_wall_clock, RecordedTypes{})) {
-        r.problems.push_back(name + ": type " + type + " is not a type of this build; its " + std::to_string(expected) +
-                             " samples are left out");
-        r.left_out += expected;
-        continue;
-      }
-    } catch (const std::exception& e) {
-      r.problems.push_back(name + ": reading the samples failed after " + std::to_string(t.samples.size() + t.undecodable) +
-                           " (" + e.what() + ")");
-    }
-    const std::uint64_t read = t.samples.size() + t.undecodable;
-    if (t.undecodable) {
-      r.problems.push_back(name + ": " + std::to_string(t.undecodable) + " of " + std::to_string(read) +
-                           " samples do not deserialize as " + type + " and are left out");
-      r.left_out += t.undecodable;
-    }
-    if (!counted) {
-      r.problems.push_back(name + ": the recording cannot count its samples; " + std::to_string(read) + " were read");
-    } else if (read < expected) {
-      r.problems.push_back(name + ": " + std::to_string(expected - read) + " of " + std::to_string(expected) +
-                           " samples cannot be read from the recording and are left out");
-      r.left_out += expected - read;
-    }
-    topics.push_back(std::move(t));
+  } catch (const std::exception& e) {
+    r.problems.push_back(name + ": reading the samples failed after " + std::to_string(t.samples.size() + t.undecodable) +
+                         " (" + e.what() + ")");
   }
-
-  if (!salvage.empty()) {
-    std::uint64_t n = 0;
-    for (const auto& t : topics) n += t.samples.size();
-    r.problems.push_back(db + ": " + std::to_string(n) + " samples on " + std::to_string(topics.size()) +
-                         " topics could be read from the pages present; the rest of the recording is lost");
+  const std::uint64_t read = t.samples.size() + t.undecodable;
+  if (t.undecodable) {
+    r.problems.push_back(name + ": " + std::to_string(t.undecodable) + " of " + std::to_string(read) +
+                         " samples do not deserialize as " + type + " and are left out");
+    r.left_out += t.undecodable;
   }
+  if (!counted) {
+    r.problems.push_back(name + ": the recording cannot count its samples; " + std::to_string(read) + " were read");
+  } else if (read < expected) {
+    r.problems.push_back(name + ": " + std::to_string(expected - read) + " of " + std::to_string(expected) +
+                         " samples cannot be read from the recording and are left out");
+    r.left_out += expected - read;
+  }
+  return true;
+}
 
-  // metrics.json, for the attachment and the expectations.
-  std::string metrics_text;
-  json metrics;
-  bool has_metrics = false;
+// metrics.json as a file (the attachment) and as JSON (the expectations).
+struct RunMetrics {
+  std::string text;
+  json doc;
+  bool parsed = false;
+};
+
+RunMetrics read_metrics(const std::string& run_dir, bool drop_wall, ExportResult& r) {
+  RunMetrics m;
   if (std::ifstream in(run_dir + "/metrics.json", std::ios::binary); in) {
-    metrics_text.assign(std::istreambuf_iterator<char>(in), {});
+    m.text.assign(std::istreambuf_iterator<char>(in), {});
     try {
-      metrics = json::parse(metrics_text);
-      has_metrics = true;
+      m.doc = json::parse(m.text);
+      m.parsed = true;
     } catch (const json::exception& e) {
       r.problems.push_back(run_dir + "/metrics.json: not JSON (" + std::string(e.what()) + "); attached as it is");
     }
   }
-  if (drop_wall && has_metrics && metrics.is_object()) {
-    for (const auto& k : wall_clock_keys()) metrics.erase(k);
-    metrics_text = metrics.dump(2) + "\n";
+  if (drop_wall && m.parsed && m.doc.is_object()) {
+    for (const auto& k : wall_clock_keys()) m.doc.erase(k);
+    m.text = m.doc.dump(2) + "\n";
   }
+  return m;
+}
 
-  // Sim time of the flight's start: the launcher stamps its events relative to the tick that
-  // published the flightplan, whose stamp_ns is that tick's time.
+// Sim times of the recording, ns: its first and last sample, and the flight's start.
+struct RunSpan {
+  std::uint64_t first = 0;
+  std::uint64_t last = 0;
+  std::uint64_t flight_start = 0;
+};
+
+// The launcher stamps its events relative to the tick that published the flightplan, whose
+// stamp_ns is that tick's time.
+RunSpan span_of(const std::vector<Topic>& topics) {
   std::uint64_t first_time = UINT64_MAX, last_time = 0, flight_start = UINT64_MAX;
   for (const auto& t : topics) {
     for (const auto& s : t.samples) {
@@ -354,23 +331,28 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
   }
   if (first_time == UINT64_MAX) first_time = 0;
   if (flight_start == UINT64_MAX) flight_start = first_time;
+  return {first_time, last_time, flight_start};
+}
 
+// The "run/events" topic: the launcher's events at the sim time they happened, then one
+// message per expectation of metrics.json at the end of the run.
+Topic events_topic(const std::vector<recorder::Recording::Event>& events, const RunMetrics& metrics, const RunSpan& span) {
   Topic ev{kEventsTopic, "foxglove.Log", {}, {"launcher"}, 0};
   for (const auto& e : events) {
     Sample s;
-    s.log_time = flight_start + static_cast<std::uint64_t>(std::max<std::int64_t>(0, e.t_ns));
+    s.log_time = span.flight_start + static_cast<std::uint64_t>(std::max<std::int64_t>(0, e.t_ns));
     s.publish_time = s.log_time;
     s.sequence = static_cast<std::uint32_t>(ev.samples.size());
     s.data = bytes_of(log_message(s.log_time, level_of(e.kind), e.kind, e.detail));
     ev.samples.push_back(std::move(s));
   }
-  if (has_metrics && metrics.contains("expectations") && metrics["expectations"].is_array()) {
-    for (const auto& x : metrics["expectations"]) {
+  if (metrics.parsed && metrics.doc.contains("expectations") && metrics.doc["expectations"].is_array()) {
+    for (const auto& x : metrics.doc["expectations"]) {
       const bool held = x.value("held", false);
       const std::string text = x.value("metric", std::string()) + " " + x.value("wanted", std::string()) + ": got " +
                                x.value("got", std::string()) + (held ? ", held" : ", FAILED");
       Sample s;
-      s.log_time = std::max(last_time, flight_start);
+      s.log_time = std::max(span.last, span.flight_start);
       s.publish_time = s.log_time;
       s.sequence = static_cast<std::uint32_t>(ev.samples.size());
       s.data = bytes_of(log_message(s.log_time, held ? 2 : 4, "expectation", text));
@@ -379,9 +361,61 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
   }
   std::stable_sort(ev.samples.begin(), ev.samples.end(),
                    [](const Sample& a, const Sample& b) { return a.log_time < b.log_time; });
+  return ev;
+}
 
-  // Write: schemas and channels first, then every message in log_time order (ties: channel
-  // order, then recording order), the attachment and the metadata.
+// One channel per recorded topic (and one schema per type), then the events' channel; returns
+// the channel id of each topic in order, the events' last.
+std::vector<std::uint16_t> add_channels(Writer& w, const std::vector<Topic>& topics) {
+  std::map<std::string, std::uint16_t> schemas;
+  std::vector<std::uint16_t> channel_of;
+  for (const auto& t : topics) {
+    auto it = schemas.find(t.type);
+    if (it == schemas.end()) it = schemas.emplace(t.type, w.add_schema(t.type, "omgidl", *schema_text_of(t.type))).first;
+    std::map<std::string, std::string> md{{"type", t.type}};
+    if (const std::string p = profile_of(t.name); !p.empty()) md["qos_profile"] = p;
+    if (!t.writers.empty()) md["writers"] = join(t.writers);
+    channel_of.push_back(w.add_channel(it->second, t.name, "cdr", md));
+  }
+  const std::uint16_t log_schema = w.add_schema("foxglove.Log", "jsonschema", kLogSchema);
+  channel_of.push_back(w.add_channel(log_schema, kEventsTopic, "json", {{"writers", "launcher"}}));
+  return channel_of;
+}
+
+// Every message in log_time order (ties: channel order, then recording order).
+void add_messages(Writer& w, const std::vector<Topic>& topics, const std::vector<std::uint16_t>& channel_of) {
+  struct Ref {
+    std::uint64_t log_time;
+    std::uint32_t topic;
+    std::uint32_t index;
+  };
+  std::vector<Ref> order;
+  for (std::uint32_t i = 0; i < topics.size(); ++i) {
+    for (std::uint32_t k = 0; k < topics[i].samples.size(); ++k) order.push_back({topics[i].samples[k].log_time, i, k});
+  }
+  std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.log_time < b.log_time; });
+  for (const auto& ref : order) {
+    const Sample& s = topics[ref.topic].samples[ref.index];
+    w.add_message(channel_of[ref.topic], s.sequence, s.log_time, s.publish_time, s.data);
+  }
+}
+
+// The meta table as the metadata record "run", less the wall-clock keys when they are dropped.
+std::map<std::string, std::string> run_metadata(const std::map<std::string, std::string>& meta, bool drop_wall) {
+  std::map<std::string, std::string> run_meta;
+  for (const auto& [k, v] : meta) {
+    if (drop_wall && std::find(wall_clock_keys().begin(), wall_clock_keys().end(), k) != wall_clock_keys().end()) continue;
+    run_meta[k] = v;
+  }
+  return run_meta;
+}
+
+// Writes the file: schemas and channels first, then the messages, the attachment and the
+// metadata; to out_file + ".partial", renamed when complete. What was written goes to r; on a
+// failure the partial file is removed and nothing is written.
+void write_mcap(const std::string& out_file, std::vector<Topic> topics, Topic ev, const RunMetrics& metrics,
+                const RunSpan& span, const std::map<std::string, std::string>& run_meta, bool drop_wall,
+                const ExportOptions& options, ExportResult& r) {
   const fs::path out_path(out_file);
   const std::string partial = out_file + ".partial";
   try {
@@ -389,41 +423,11 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(partial + ": cannot write");
     Writer w(out, {"", std::string("swiftlet ") + SWIFTLET_VERSION, options.chunk_size});
-    std::map<std::string, std::uint16_t> schemas;
-    std::vector<std::uint16_t> channel_of;
-    for (const auto& t : topics) {
-      auto it = schemas.find(t.type);
-      if (it == schemas.end()) it = schemas.emplace(t.type, w.add_schema(t.type, "omgidl", *schema_text_of(t.type))).first;
-      std::map<std::string, std::string> md{{"type", t.type}};
-      if (const std::string p = profile_of(t.name); !p.empty()) md["qos_profile"] = p;
-      if (!t.writers.empty()) md["writers"] = join(t.writers);
-      channel_of.push_back(w.add_channel(it->second, t.name, "cdr", md));
-    }
-    const std::uint16_t log_schema = w.add_schema("foxglove.Log", "jsonschema", kLogSchema);
-    channel_of.push_back(w.add_channel(log_schema, kEventsTopic, "json", {{"writers", "launcher"}}));
+    const std::vector<std::uint16_t> channel_of = add_channels(w, topics);
     topics.push_back(std::move(ev));
-
-    struct Ref {
-      std::uint64_t log_time;
-      std::uint32_t topic;
-      std::uint32_t index;
-    };
-    std::vector<Ref> order;
-    for (std::uint32_t i = 0; i < topics.size(); ++i) {
-      for (std::uint32_t k = 0; k < topics[i].samples.size(); ++k) order.push_back({topics[i].samples[k].log_time, i, k});
-    }
-    std::stable_sort(order.begin(), order.end(), [](const Ref& a, const Ref& b) { return a.log_time < b.log_time; });
-    for (const auto& ref : order) {
-      const Sample& s = topics[ref.topic].samples[ref.index];
-      w.add_message(channel_of[ref.topic], s.sequence, s.log_time, s.publish_time, s.data);
-    }
-    const std::uint64_t end_time = std::max(last_time, flight_start);
-    if (!metrics_text.empty()) w.add_attachment(end_time, 0, "metrics.json", "application/json", bytes_of(metrics_text));
-    std::map<std::string, std::string> run_meta;
-    for (const auto& [k, v] : meta) {
-      if (drop_wall && std::find(wall_clock_keys().begin(), wall_clock_keys().end(), k) != wall_clock_keys().end()) continue;
-      run_meta[k] = v;
-    }
+    add_messages(w, topics, channel_of);
+    const std::uint64_t end_time = std::max(span.last, span.flight_start);
+    if (!metrics.text.empty()) w.add_attachment(end_time, 0, "metrics.json", "application/json", bytes_of(metrics.text));
     if (!run_meta.empty()) w.add_metadata("run", run_meta);
     w.add_metadata("export", {{"source", "recording.sqlite"},
                               {"samples_left_out", std::to_string(r.left_out)},
@@ -442,6 +446,66 @@ ExportResult export_run(const std::string& run_dir, const std::string& out_file,
     r.problems.push_back(out_file + ": " + e.what() + "; nothing written");
     r.written = false;
   }
+}
+
+}  // namespace
+
+const std::vector<std::string>& wall_clock_keys() {
+  static const std::vector<std::string> keys{"wall_time_s", "stepping_wall_s"};
+  return keys;
+}
+
+ExportResult export_run(const std::string& run_dir, const std::string& out_file, const ExportOptions& options) {
+  ExportResult r;
+  const std::string db = run_dir + "/recording.sqlite";
+  if (!fs::exists(db)) {
+    r.problems.push_back(db + ": no recording (give a run directory written by swiftlet launch); nothing written");
+    return r;
+  }
+  std::map<std::string, std::string> topic_types;
+  std::string salvage;  // a copy of a cut-short recording, removed at the end
+  struct Remove {
+    std::string& path;
+    ~Remove() {
+      std::error_code ec;
+      if (!path.empty()) fs::remove(path, ec);
+    }
+  } remove_salvage{salvage};
+  const std::unique_ptr<recorder::Recording> rec = open_recording(db, topic_types, salvage, r);
+  if (!rec) return r;
+  std::map<std::string, std::string> meta;
+  std::vector<recorder::Recording::Event> events;
+  try {
+    meta = rec->meta();
+  } catch (const std::exception& e) {
+    r.problems.push_back(db + ": the run's meta table cannot be read (" + e.what() + ")");
+  }
+  try {
+    events = rec->events();
+  } catch (const std::exception& e) {
+    r.problems.push_back(db + ": the run's events cannot be read (" + e.what() + ")");
+  }
+  const auto mode = meta.find("mode");
+  const bool lockstep = mode != meta.end() && mode->second == "lockstep";
+  const bool drop_wall = lockstep && !options.keep_wall_clock;
+
+  std::vector<Topic> topics;
+  for (const auto& [name, type] : topic_types) {
+    Topic t{name, type, {}, {}, 0};
+    if (load_topic(*rec, t, lockstep, options.keep_wall_clock, r)) topics.push_back(std::move(t));
+  }
+  if (!salvage.empty()) {
+    std::uint64_t n = 0;
+    for (const auto& t : topics) n += t.samples.size();
+    r.problems.push_back(db + ": " + std::to_string(n) + " samples on " + std::to_string(topics.size()) +
+                         " topics could be read from the pages present; the rest of the recording is lost");
+  }
+  const RunMetrics metrics = read_metrics(run_dir, drop_wall, r);
+  const RunSpan span = span_of(topics);
+  Topic ev = events_topic(events, metrics, span);
+
+  write_mcap(out_file, std::move(topics), std::move(ev), metrics, span, run_metadata(meta, drop_wall), drop_wall,
+             options, r);
   return r;
 }
 
