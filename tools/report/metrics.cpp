@@ -145,10 +145,172 @@ json topic_metrics(const RunData& run) {
   return topics;
 }
 
-}  // namespace
+// The first ground truth at or after t, the last one after the end.
+Stamped<msg::GroundTruth> truth_at(const RunData& run, std::int64_t t) {
+  auto it = std::lower_bound(run.truth.begin(), run.truth.end(), t,
+                             [](const auto& s, std::int64_t x) { return s.stamp_ns < x; });
+  return it == run.truth.end() ? run.truth.back() : *it;
+}
 
-json compute_metrics(const RunData& run, const MetricParams& params) {
-  json m;
+// The plane through a leg's target perpendicular to the leg.
+struct TargetPlane {
+  Eigen::Vector3d to;
+  Eigen::Vector3d d;  // m, from the leg's start to its target
+  bool has_plane;
+  // m past the plane; 0 on a leg of no length.
+  double along(const Eigen::Vector3d& p) const { return has_plane ? (p - to).dot(d.normalized()) : 0.0; }
+};
+
+// What the ground truth shows of a leg: its closest approach, m, and when it arrived.
+struct LegArrival {
+  double min_distance = std::numeric_limits<double>::infinity();
+  std::optional<std::int64_t> arrival;
+  std::string arrival_by;
+  std::size_t samples = 0;
+};
+
+LegArrival arrival_on_leg(const RunData& run, const TargetPlane& plane, bool rest, std::int64_t start_ns,
+                          std::int64_t leg_end, double arrival_tolerance_m) {
+  LegArrival a;
+  for (const auto& s : run.truth) {
+    if (s.stamp_ns < start_ns) continue;
+    if (s.stamp_ns > leg_end) break;
+    ++a.samples;
+    const Eigen::Vector3d p = to_eigen(s.msg.p_WB());
+    const double distance = (p - plane.to).norm();
+    a.min_distance = std::min(a.min_distance, distance);
+    if (rest && !a.arrival && (distance <= arrival_tolerance_m || (plane.has_plane && plane.along(p) >= 0.0))) {
+      a.arrival = s.stamp_ns;
+      // On the sample that is both, "plane": it went past, and may overshoot.
+      a.arrival_by = plane.has_plane && plane.along(p) >= 0.0 ? "plane" : "tolerance";
+    }
+  }
+  return a;
+}
+
+// Why a leg has no arrival, in words.
+std::string no_arrival_reason(const LegArrival& a, bool rest, double arrival_tolerance_m) {
+  char closest[64];
+  std::snprintf(closest, sizeof closest, "closest %.2f m", a.min_distance);
+  if (a.samples == 0) return "no ground truth during the leg";
+  if (rest) {
+    return "not reached: never within " + format_value(arrival_tolerance_m, 2, "m") +
+           " of the target or past its plane, and guidance did not count it reached (" + closest + ")";
+  }
+  return std::string("not reached: guidance did not count it reached before the run ended (") + closest + ")";
+}
+
+// The metrics of the i-th leg guidance flew.
+json leg_metrics(const RunData& run, const msg::Flightplan& plan, const std::vector<std::pair<LegKey, std::int64_t>>& starts,
+                 std::size_t i, std::optional<std::int64_t> done, const MetricParams& params) {
+  const std::int64_t end_ns = run.truth.back().stamp_ns;
+  const auto& [key, start_ns] = starts[i];
+  const auto& wp = plan.waypoints()[key.index];
+  const std::int64_t leg_end = i + 1 < starts.size() ? starts[i + 1].second : (done ? std::max(*done, end_ns) : end_ns);
+  // The instant guidance counted the waypoint reached: it moved on to the next one, or
+  // declared the plan done on the last.
+  std::optional<std::int64_t> reached_ns;
+  if (i + 1 < starts.size()) {
+    reached_ns = starts[i + 1].second;
+  } else if (done) {
+    reached_ns = *done;
+  }
+  const Eigen::Vector3d to = to_eigen(wp.p_W());
+  Eigen::Vector3d from;
+  json from_label;
+  if (i == 0) {
+    from = to_eigen(truth_at(run, start_ns).msg.p_WB());
+    from_label = "start";
+  } else {
+    const auto& prev = plan.waypoints()[starts[i - 1].first.index];
+    from = to_eigen(prev.p_W());
+    from_label = starts[i - 1].first.index;
+  }
+  json leg;
+  leg["from"] = from_label;
+  leg["to"] = key.index;
+  leg["lap"] = key.lap;
+  leg["start_s"] = double(start_ns - run.t0_ns) * 1e-9;
+  leg["length_m"] = (to - from).norm();
+  const Eigen::Vector3d d = to - from;
+  const TargetPlane plane{to, d, d.norm() >= 1e-6};
+  const bool rest = !(wp.speed_mps() > 0.0);
+  LegArrival a = arrival_on_leg(run, plane, rest, start_ns, leg_end, params.arrival_tolerance_m);
+  // A pass-through waypoint arrives when guidance counts it reached (radius or plane); a
+  // rest waypoint that guidance counted reached (inside its radius, slow) without coming
+  // within the tolerance or past the plane arrives then too, so that every reached
+  // waypoint has a time of arrival.
+  if (!a.arrival && reached_ns && a.samples > 0) {
+    a.arrival = *reached_ns;
+    a.arrival_by = "guidance";
+  }
+  double velocity_error = std::nan("");
+  double overshoot = std::nan("");
+  double arrival_distance = std::nan("");
+  std::string no_arrival;
+  if (a.arrival) {
+    const auto& at = truth_at(run, *a.arrival).msg;
+    velocity_error = std::abs(to_eigen(at.v_WB_W()).norm() - wp.speed_mps());
+    arrival_distance = (to_eigen(at.p_WB()) - to).norm();
+    // An approach that never crosses the plane has no overshoot.
+    overshoot = std::max(0.0, plane.along(to_eigen(at.p_WB())));
+    for (const auto& s : run.truth) {
+      if (s.stamp_ns < *a.arrival) continue;
+      if (s.stamp_ns > leg_end) break;
+      overshoot = std::max(overshoot, plane.along(to_eigen(s.msg.p_WB())));
+    }
+  } else {
+    no_arrival = no_arrival_reason(a, rest, params.arrival_tolerance_m);
+  }
+  leg["rest"] = rest;
+  leg["time_of_arrival_s"] = a.arrival ? json(double(*a.arrival - start_ns) * 1e-9) : json(nullptr);
+  leg["arrival_by"] = a.arrival ? json(a.arrival_by) : json(nullptr);
+  leg["no_arrival"] = a.arrival ? json(nullptr) : json(no_arrival);
+  leg["arrival_distance_m"] = number_or_null(arrival_distance);
+  leg["overshoot_m"] = number_or_null(overshoot);
+  leg["velocity_error_mps"] = number_or_null(velocity_error);
+  leg["min_distance_m"] = number_or_null(a.min_distance);
+  return leg;
+}
+
+// Laps: from heading for waypoint loop_start in one lap to heading for it in the next (or done).
+json lap_metrics(const RunData& run, const msg::Flightplan& plan, const std::vector<std::pair<LegKey, std::int64_t>>& starts,
+                 std::optional<std::int64_t> done) {
+  json laps = json::array();
+  std::vector<std::int64_t> lap_starts;
+  for (const auto& [key, t] : starts) {
+    if (key.index == plan.loop_start()) lap_starts.push_back(t);
+  }
+  // Only a circuit has laps: a rest-to-rest primitive (one pass, loop_start 0) has none, else
+  // its take-off and manoeuvre would count as a "lap" and enter the lap-time means.
+  if (!(plan.laps() > 1 || plan.loop_start() > 0)) return laps;
+  for (std::size_t k = 0; k < lap_starts.size(); ++k) {
+    const bool last = k + 1 == lap_starts.size();
+    if (last && !done) break;  // an unfinished lap has no time
+    const std::int64_t a = lap_starts[k];
+    const std::int64_t b = last ? *done : lap_starts[k + 1];
+    json lap;
+    lap["lap"] = k;
+    lap["lap_time_s"] = double(b - a) * 1e-9;
+    json mins = json::array();
+    for (std::size_t w = plan.loop_start(); w < plan.waypoints().size(); ++w) {
+      const auto& wp = plan.waypoints()[w];
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& s : run.truth) {
+        if (s.stamp_ns < a) continue;
+        if (s.stamp_ns > b) break;
+        best = std::min(best, (to_eigen(s.msg.p_WB()) - to_eigen(wp.p_W())).norm());
+      }
+      mins.push_back(number_or_null(best));
+    }
+    lap["min_distance_m"] = mins;
+    laps.push_back(lap);
+  }
+  return laps;
+}
+
+// The run's own keys: from the meta table, and the sim time the ground truth spans.
+void add_run_keys(json& m, const RunData& run) {
   auto meta = [&](const char* key, const char* fallback) {
     const auto it = run.meta.find(key);
     return it == run.meta.end() ? std::string(fallback) : it->second;
@@ -168,6 +330,32 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
   m["stepping_wall_s"] = parse_number<double>(meta("stepping_wall_s", "0"));
   m["stepping_sim_s"] = parse_number<double>(meta("stepping_sim_s", "0"));
   m["sim_time_s"] = run.truth.size() > 1 ? double(run.truth.back().stamp_ns - run.truth.front().stamp_ns) * 1e-9 : 0.0;
+}
+
+// us from a command's origin_ns to its receipt, in real-time runs only.
+json e2e_latency(const RunData& run) {
+  std::vector<double> e2e;
+  if (!run.lockstep()) {
+    for (const auto& s : run.motors) {
+      if (s.msg.origin_ns() > 0) e2e.push_back(double(s.recv_ns - static_cast<std::int64_t>(s.msg.origin_ns())) * 1e-3);
+    }
+  }
+  return percentiles(e2e);
+}
+
+double max_touchdown_speed(const RunData& run) {
+  double max_touchdown = 0.0;
+  for (const auto& s : run.truth) {
+    if (std::isfinite(s.msg.touchdown_speed_mps())) max_touchdown = std::max(max_touchdown, s.msg.touchdown_speed_mps());
+  }
+  return max_touchdown;
+}
+
+}  // namespace
+
+json compute_metrics(const RunData& run, const MetricParams& params) {
+  json m;
+  add_run_keys(m, run);
   m["metric_params"] = {{"arrival_tolerance_m", params.arrival_tolerance_m}};
   m["legs"] = json::array();
   m["laps"] = json::array();
@@ -183,158 +371,18 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
     const StatusList status = owned_status(run, owners);
     const auto starts = leg_starts(status, plan.plan_id());
     const auto done = done_time(status, plan.plan_id());
-    const std::int64_t end_ns = run.truth.back().stamp_ns;
-    auto truth_at = [&](std::int64_t t) {
-      auto it = std::lower_bound(run.truth.begin(), run.truth.end(), t,
-                                 [](const auto& s, std::int64_t x) { return s.stamp_ns < x; });
-      return it == run.truth.end() ? run.truth.back() : *it;
-    };
     for (std::size_t i = 0; i < starts.size(); ++i) {
-      const auto& [key, start_ns] = starts[i];
-      if (key.index >= plan.waypoints().size()) continue;
-      const auto& wp = plan.waypoints()[key.index];
-      const std::int64_t leg_end = i + 1 < starts.size() ? starts[i + 1].second : (done ? std::max(*done, end_ns) : end_ns);
-      // The instant guidance counted the waypoint reached: it moved on to the next one, or
-      // declared the plan done on the last.
-      std::optional<std::int64_t> reached_ns;
-      if (i + 1 < starts.size()) {
-        reached_ns = starts[i + 1].second;
-      } else if (done) {
-        reached_ns = *done;
-      }
-      const Eigen::Vector3d to = to_eigen(wp.p_W());
-      Eigen::Vector3d from;
-      json from_label;
-      if (i == 0) {
-        from = to_eigen(truth_at(start_ns).msg.p_WB());
-        from_label = "start";
-      } else {
-        const auto& prev = plan.waypoints()[starts[i - 1].first.index];
-        from = to_eigen(prev.p_W());
-        from_label = starts[i - 1].first.index;
-      }
-      json leg;
-      leg["from"] = from_label;
-      leg["to"] = key.index;
-      leg["lap"] = key.lap;
-      leg["start_s"] = double(start_ns - run.t0_ns) * 1e-9;
-      leg["length_m"] = (to - from).norm();
-      const Eigen::Vector3d d = to - from;
-      const bool has_plane = d.norm() >= 1e-6;
-      // m past the plane through the target perpendicular to the leg; 0 on a leg of no length.
-      auto along = [&](const Eigen::Vector3d& p) { return has_plane ? (p - to).dot(d.normalized()) : 0.0; };
-      const bool rest = !(wp.speed_mps() > 0.0);
-      double min_distance = std::numeric_limits<double>::infinity();
-      std::optional<std::int64_t> arrival;
-      std::string arrival_by;
-      std::size_t samples = 0;
-      for (const auto& s : run.truth) {
-        if (s.stamp_ns < start_ns) continue;
-        if (s.stamp_ns > leg_end) break;
-        ++samples;
-        const Eigen::Vector3d p = to_eigen(s.msg.p_WB());
-        const double distance = (p - to).norm();
-        min_distance = std::min(min_distance, distance);
-        if (rest && !arrival && (distance <= params.arrival_tolerance_m || (has_plane && along(p) >= 0.0))) {
-          arrival = s.stamp_ns;
-          // On the sample that is both, "plane": it went past, and may overshoot.
-          arrival_by = has_plane && along(p) >= 0.0 ? "plane" : "tolerance";
-        }
-      }
-      // A pass-through waypoint arrives when guidance counts it reached (radius or plane); a
-      // rest waypoint that guidance counted reached (inside its radius, slow) without coming
-      // within the tolerance or past the plane arrives then too, so that every reached
-      // waypoint has a time of arrival.
-      if (!arrival && reached_ns && samples > 0) {
-        arrival = *reached_ns;
-        arrival_by = "guidance";
-      }
-      double velocity_error = std::nan("");
-      double overshoot = std::nan("");
-      double arrival_distance = std::nan("");
-      std::string no_arrival;
-      if (arrival) {
-        const auto& at = truth_at(*arrival).msg;
-        velocity_error = std::abs(to_eigen(at.v_WB_W()).norm() - wp.speed_mps());
-        arrival_distance = (to_eigen(at.p_WB()) - to).norm();
-        // An approach that never crosses the plane has no overshoot.
-        overshoot = std::max(0.0, along(to_eigen(at.p_WB())));
-        for (const auto& s : run.truth) {
-          if (s.stamp_ns < *arrival) continue;
-          if (s.stamp_ns > leg_end) break;
-          overshoot = std::max(overshoot, along(to_eigen(s.msg.p_WB())));
-        }
-      } else {
-        char closest[64];
-        std::snprintf(closest, sizeof closest, "closest %.2f m", min_distance);
-        if (samples == 0) {
-          no_arrival = "no ground truth during the leg";
-        } else if (rest) {
-          no_arrival = "not reached: never within " + format_value(params.arrival_tolerance_m, 2, "m") +
-                       " of the target or past its plane, and guidance did not count it reached (" + closest + ")";
-        } else {
-          no_arrival = std::string("not reached: guidance did not count it reached before the run ended (") + closest + ")";
-        }
-      }
-      leg["rest"] = rest;
-      leg["time_of_arrival_s"] = arrival ? json(double(*arrival - start_ns) * 1e-9) : json(nullptr);
-      leg["arrival_by"] = arrival ? json(arrival_by) : json(nullptr);
-      leg["no_arrival"] = arrival ? json(nullptr) : json(no_arrival);
-      leg["arrival_distance_m"] = number_or_null(arrival_distance);
-      leg["overshoot_m"] = number_or_null(overshoot);
-      leg["velocity_error_mps"] = number_or_null(velocity_error);
-      leg["min_distance_m"] = number_or_null(min_distance);
-      m["legs"].push_back(leg);
+      if (starts[i].first.index >= plan.waypoints().size()) continue;
+      m["legs"].push_back(leg_metrics(run, plan, starts, i, done, params));
     }
     if (m["legs"].empty() && m["no_legs"] == "") m["no_legs"] = "guidance/status never reported flying plan " + std::to_string(plan.plan_id());
-
-    // Laps: from heading for waypoint loop_start in one lap to heading for it in the next (or done).
-    std::vector<std::int64_t> lap_starts;
-    for (const auto& [key, t] : starts) {
-      if (key.index == plan.loop_start()) lap_starts.push_back(t);
-    }
-    // Only a circuit has laps: a rest-to-rest primitive (one pass, loop_start 0) has none, else
-    // its take-off and manoeuvre would count as a "lap" and enter the lap-time means.
-    if (plan.laps() > 1 || plan.loop_start() > 0) {
-      for (std::size_t k = 0; k < lap_starts.size(); ++k) {
-        const bool last = k + 1 == lap_starts.size();
-        if (last && !done) break;  // an unfinished lap has no time
-        const std::int64_t a = lap_starts[k];
-        const std::int64_t b = last ? *done : lap_starts[k + 1];
-        json lap;
-        lap["lap"] = k;
-        lap["lap_time_s"] = double(b - a) * 1e-9;
-        json mins = json::array();
-        for (std::size_t w = plan.loop_start(); w < plan.waypoints().size(); ++w) {
-          const auto& wp = plan.waypoints()[w];
-          double best = std::numeric_limits<double>::infinity();
-          for (const auto& s : run.truth) {
-            if (s.stamp_ns < a) continue;
-            if (s.stamp_ns > b) break;
-            best = std::min(best, (to_eigen(s.msg.p_WB()) - to_eigen(wp.p_W())).norm());
-          }
-          mins.push_back(number_or_null(best));
-        }
-        lap["min_distance_m"] = mins;
-        m["laps"].push_back(lap);
-      }
-    }
+    m["laps"] = lap_metrics(run, plan, starts, done);
   }
 
   m["handovers"] = handover_metrics(run, owners);
   m["topics"] = topic_metrics(run);
-  std::vector<double> e2e;
-  if (!run.lockstep()) {
-    for (const auto& s : run.motors) {
-      if (s.msg.origin_ns() > 0) e2e.push_back(double(s.recv_ns - static_cast<std::int64_t>(s.msg.origin_ns())) * 1e-3);
-    }
-  }
-  m["e2e_latency_us"] = percentiles(e2e);
-  double max_touchdown = 0.0;
-  for (const auto& s : run.truth) {
-    if (std::isfinite(s.msg.touchdown_speed_mps())) max_touchdown = std::max(max_touchdown, s.msg.touchdown_speed_mps());
-  }
-  m["max_touchdown_speed_mps"] = max_touchdown;
+  m["e2e_latency_us"] = e2e_latency(run);
+  m["max_touchdown_speed_mps"] = max_touchdown_speed(run);
   m["final_position_m"] = run.truth.empty() ? json(nullptr) : json(run.truth.back().msg.p_WB());
   return m;
 }
