@@ -72,172 +72,194 @@ struct Plot {
   std::string script;   // gnuplot commands after the terminal and output lines
 };
 
+// The ground truth, the estimate and the waypoints, as truth.dat, estimate.dat and waypoints.dat.
+void write_flight_data(const RunData& run, const std::string& data_dir) {
+  const std::int64_t t0 = run.t0_ns;
+  std::ostringstream truth, est, wps;
+  truth << "# t_s north_m east_m down_m speed_mps roll_deg pitch_deg\n";
+  for (const auto& s : run.truth) {
+    const auto& p = s.msg.p_WB();
+    const auto [roll, pitch] = roll_pitch(s.msg.q_WB());
+    truth << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(p[0]) << ' ' << dat(p[1]) << ' ' << dat(p[2]) << ' '
+          << dat(to_eigen(s.msg.v_WB_W()).norm()) << ' ' << dat(roll * kRadToDeg) << ' ' << dat(pitch * kRadToDeg)
+          << '\n';
+  }
+  est << "# t_s north_m east_m down_m speed_mps\n";
+  for (const auto& s : run.estimates) {
+    const auto& p = s.msg.p_WB();
+    est << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(p[0]) << ' ' << dat(p[1]) << ' ' << dat(p[2]) << ' '
+        << dat(to_eigen(s.msg.v_WB_W()).norm()) << '\n';
+  }
+  if (run.estimates.empty()) est << "NaN NaN NaN NaN NaN\n";
+  wps << "# north_m east_m acceptance_radius_m label\n";
+  if (!run.flightplans.empty()) {
+    const auto& wp = run.flightplans.front().waypoints();
+    for (std::size_t i = 0; i < wp.size(); ++i) {
+      wps << dat(wp[i].p_W()[0]) << ' ' << dat(wp[i].p_W()[1]) << ' ' << dat(wp[i].acceptance_radius_m()) << " \"" << i
+          << "\"\n";
+    }
+  }
+  if (run.flightplans.empty() || run.flightplans.front().waypoints().empty()) wps << "NaN NaN NaN \"\"\n";
+  write_file(data_dir + "/truth.dat", truth.str());
+  write_file(data_dir + "/estimate.dat", est.str());
+  write_file(data_dir + "/waypoints.dat", wps.str());
+}
+
+// The top view's gnuplot ranges: equal scales on both axes; the shorter span is widened so that a
+// straight leg still fills the (landscape) canvas instead of becoming a sliver.
+std::string top_view_ranges(const RunData& run) {
+  double n_lo = 1e300, n_hi = -1e300, e_lo = 1e300, e_hi = -1e300;
+  auto extend = [&](double n, double e, double r) {
+    if (!std::isfinite(n) || !std::isfinite(e)) return;
+    r = std::isfinite(r) ? r : 0.0;
+    n_lo = std::min(n_lo, n - r);
+    n_hi = std::max(n_hi, n + r);
+    e_lo = std::min(e_lo, e - r);
+    e_hi = std::max(e_hi, e + r);
+  };
+  for (const auto& s : run.truth) extend(s.msg.p_WB()[0], s.msg.p_WB()[1], 0.0);
+  if (!run.flightplans.empty()) {
+    for (const auto& w : run.flightplans.front().waypoints()) extend(w.p_W()[0], w.p_W()[1], w.acceptance_radius_m());
+  }
+  if (n_lo > n_hi) n_lo = -1, n_hi = 1, e_lo = -1, e_hi = 1;
+  const double aspect = 1.5;  // east span / north span of the plot area
+  double n_span = std::max(n_hi - n_lo, 0.5) * 1.1, e_span = std::max(e_hi - e_lo, 0.5) * 1.1;
+  if (e_span < aspect * n_span) e_span = aspect * n_span;
+  else n_span = e_span / aspect;
+  const double n_mid = 0.5 * (n_lo + n_hi), e_mid = 0.5 * (e_lo + e_hi);
+  return "set xrange [" + num(e_mid - e_span / 2) + ":" + num(e_mid + e_span / 2) + "]\nset yrange [" +
+         num(n_mid - n_span / 2) + ":" + num(n_mid + n_span / 2) + "]\n";
+}
+
+// The top view and the position and speed plots, of the data write_flight_data wrote.
+void add_flight_plots(const std::string& ranges, std::vector<Plot>& plots) {
+  plots.push_back({"top_view.png", "Top view (north up, east right): truth and estimated path, waypoints with their acceptance circles.",
+                   "set title 'Top view'\nset xlabel 'east [m]'\nset ylabel 'north [m]'\nset size ratio -1\nset grid\n"
+                   "set key top left box opaque\n" + ranges +
+                   "plot 'data/waypoints.dat' using 2:1:3 with circles lc rgb '#9fb7d9' fs transparent solid 0.25 title 'acceptance', \\\n"
+                   "     'data/truth.dat' using 3:2 with lines lw 2 lc rgb '#1f4e9a' title 'truth', \\\n"
+                   "     'data/estimate.dat' using 3:2 with lines dt 2 lc rgb '#d9661f' title 'estimate', \\\n"
+                   "     'data/waypoints.dat' using 2:1 with points pt 7 ps 1.2 lc rgb 'black' title 'waypoint', \\\n"
+                   "     'data/waypoints.dat' using 2:1:4 with labels offset 1.2,1.2 notitle\n"});
+  plots.push_back({"position_speed.png", "Position components (NED, truth solid, estimate dashed) and speed against time.",
+                   "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 't [s]'\n"
+                   "set title 'Position'\nset ylabel 'position [m]'\n"
+                   "plot 'data/truth.dat' using 1:2 with lines lw 2 lc rgb '#1f4e9a' title 'north', \\\n"
+                   "     'data/truth.dat' using 1:3 with lines lw 2 lc rgb '#2a9a3a' title 'east', \\\n"
+                   "     'data/truth.dat' using 1:4 with lines lw 2 lc rgb '#a31515' title 'down', \\\n"
+                   "     'data/estimate.dat' using 1:2 with lines dt 2 lc rgb '#1f4e9a' title 'north est.', \\\n"
+                   "     'data/estimate.dat' using 1:3 with lines dt 2 lc rgb '#2a9a3a' title 'east est.', \\\n"
+                   "     'data/estimate.dat' using 1:4 with lines dt 2 lc rgb '#a31515' title 'down est.'\n"
+                   "set title 'Speed'\nset ylabel 'speed [m/s]'\n"
+                   "plot 'data/truth.dat' using 1:5 with lines lw 2 lc rgb '#1f4e9a' title 'truth', \\\n"
+                   "     'data/estimate.dat' using 1:5 with lines dt 2 lc rgb '#d9661f' title 'estimate'\n"
+                   "unset multiplot\n"});
+}
+
+// Commanded and measured attitude: setpoint.dat and its plot.
+void add_attitude_plot(const RunData& run, const std::string& data_dir, std::vector<Plot>& plots) {
+  const std::int64_t t0 = run.t0_ns;
+  std::ostringstream sp;
+  sp << "# t_s roll_cmd_deg pitch_cmd_deg\n";
+  for (const auto& s : run.setpoints) {
+    const auto [roll, pitch] = roll_pitch(s.msg.q_WB());
+    sp << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(roll * kRadToDeg) << ' ' << dat(pitch * kRadToDeg) << '\n';
+  }
+  if (run.setpoints.empty()) sp << "NaN NaN NaN\n";
+  write_file(data_dir + "/setpoint.dat", sp.str());
+  plots.push_back({"attitude.png", "Commanded (guidance/attitude_setpoint) and measured (sim/truth) pitch and roll.",
+                   "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 't [s]'\n"
+                   "set title 'Pitch'\nset ylabel 'pitch [deg]'\n"
+                   "plot 'data/setpoint.dat' using 1:3 with lines lw 1.5 lc rgb '#d9661f' title 'commanded', \\\n"
+                   "     'data/truth.dat' using 1:7 with lines lw 1.5 lc rgb '#1f4e9a' title 'measured'\n"
+                   "set title 'Roll'\nset ylabel 'roll [deg]'\n"
+                   "plot 'data/setpoint.dat' using 1:2 with lines lw 1.5 lc rgb '#d9661f' title 'commanded', \\\n"
+                   "     'data/truth.dat' using 1:6 with lines lw 1.5 lc rgb '#1f4e9a' title 'measured'\n"
+                   "unset multiplot\n"});
+}
+
+// Predicted arrival and switching times, referred to the start of their leg: flat while the
+// prediction is stable (thesis Fig. 5 and 15). A blank line starts a new leg's line. No plot
+// when guidance predicted nothing.
+void add_arrival_plot(const RunData& run, const json& metrics, const std::string& data_dir, std::vector<Plot>& plots) {
+  const std::int64_t t0 = run.t0_ns;
+  bool any_prediction = false;
+  std::ostringstream ar;
+  ar << "# t_s arrival_since_leg_start_s switch_since_leg_start_s\n";
+  std::int64_t leg_start = 0;
+  std::uint32_t plan = 0, lap = 0, wp = 0;
+  bool first = true;
+  for (const auto& s : run.status) {
+    const auto& m = s.msg;
+    if (first || m.plan_id() != plan || m.lap() != lap || m.waypoint_index() != wp) {
+      if (!first) ar << '\n';
+      first = false;
+      plan = m.plan_id();
+      lap = m.lap();
+      wp = m.waypoint_index();
+      leg_start = s.stamp_ns;
+    }
+    const double since = double(s.stamp_ns - leg_start) * 1e-9;
+    any_prediction = any_prediction || std::isfinite(m.arrival_time_s());
+    ar << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(since + m.arrival_time_s()) << ' '
+       << dat(since + m.switch_time_s()) << '\n';
+  }
+  std::ostringstream measured;
+  measured << "# t_s time_of_arrival_s (measured, metrics.json legs)\n";
+  bool any_measured = false;
+  if (metrics.contains("legs") && metrics["legs"].is_array()) {
+    for (const auto& leg : metrics["legs"]) {
+      if (!leg.value("time_of_arrival_s", json()).is_number() || !leg.value("start_s", json()).is_number()) continue;
+      const double toa = leg["time_of_arrival_s"].get<double>();
+      measured << dat(leg["start_s"].get<double>() + toa) << ' ' << dat(toa) << '\n';
+      any_measured = true;
+    }
+  }
+  if (!any_measured) measured << "NaN NaN\n";
+  if (any_prediction) {
+    write_file(data_dir + "/arrival.dat", ar.str());
+    write_file(data_dir + "/arrival_measured.dat", measured.str());
+    plots.push_back({"arrival.png",
+                     "Predicted time of arrival and switching time from guidance/status, corrected for the time elapsed "
+                     "in the leg ((t - t_leg_start) + predicted); flat while the prediction is stable. Crosses: the "
+                     "measured time of arrival of each leg.",
+                     "set title 'Predicted time of arrival (corrected for elapsed time)'\nset grid\n"
+                     "set key outside right top\nset xlabel 't [s]'\nset ylabel 'time since leg start [s]'\n"
+                     "plot 'data/arrival.dat' using 1:2 with lines lw 2 lc rgb '#1f4e9a' title 'arrival', \\\n"
+                     "     'data/arrival.dat' using 1:3 with lines lw 1.5 dt 2 lc rgb '#d9661f' title 'switching', \\\n"
+                     "     'data/arrival_measured.dat' using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'measured arrival'\n"});
+  }
+}
+
+// The achieved rate of each topic of metrics.json: rates.dat and its plot.
+void add_rates_plot(const json& metrics, const std::string& data_dir, std::vector<Plot>& plots) {
+  if (!metrics.contains("topics") || !metrics["topics"].is_object() || metrics["topics"].empty()) return;
+  std::ostringstream rt;
+  rt << "# index topic rate_hz\n";
+  int i = 0;
+  for (const auto& [topic, t] : metrics["topics"].items()) {
+    const double rate = t.value("rate_hz", json(0.0)).is_number() ? t["rate_hz"].get<double>() : 0.0;
+    rt << i++ << " \"" << topic << "\" " << dat(rate) << '\n';
+  }
+  write_file(data_dir + "/rates.dat", rt.str());
+  plots.push_back({"topic_rates.png", "Achieved rate per topic (samples over the recorded span, metrics.json topics).",
+                   "set title 'Topic rates'\nset grid ytics\nset logscale y\nset yrange [0.5:*]\n"
+                   "set ylabel 'rate [Hz]'\nset style fill solid 0.8\nset boxwidth 0.7\nset xtics rotate by -40 left\n"
+                   "set bmargin 9\nunset key\n"
+                   "plot 'data/rates.dat' using 1:3:xtic(2) with boxes lc rgb '#1f4e9a', \\\n"
+                   "     'data/rates.dat' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',8'\n"});
+}
+
 // Data files and scripts of every plot the recording has data for.
 std::vector<Plot> make_plots(const RunData& run, const json& metrics, const std::string& data_dir) {
   std::vector<Plot> plots;
-  const std::int64_t t0 = run.t0_ns;
-
   if (!run.truth.empty()) {
-    std::ostringstream truth, est, wps;
-    truth << "# t_s north_m east_m down_m speed_mps roll_deg pitch_deg\n";
-    for (const auto& s : run.truth) {
-      const auto& p = s.msg.p_WB();
-      const auto [roll, pitch] = roll_pitch(s.msg.q_WB());
-      truth << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(p[0]) << ' ' << dat(p[1]) << ' ' << dat(p[2]) << ' '
-            << dat(to_eigen(s.msg.v_WB_W()).norm()) << ' ' << dat(roll * kRadToDeg) << ' ' << dat(pitch * kRadToDeg)
-            << '\n';
-    }
-    est << "# t_s north_m east_m down_m speed_mps\n";
-    for (const auto& s : run.estimates) {
-      const auto& p = s.msg.p_WB();
-      est << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(p[0]) << ' ' << dat(p[1]) << ' ' << dat(p[2]) << ' '
-          << dat(to_eigen(s.msg.v_WB_W()).norm()) << '\n';
-    }
-    if (run.estimates.empty()) est << "NaN NaN NaN NaN NaN\n";
-    wps << "# north_m east_m acceptance_radius_m label\n";
-    if (!run.flightplans.empty()) {
-      const auto& wp = run.flightplans.front().waypoints();
-      for (std::size_t i = 0; i < wp.size(); ++i) {
-        wps << dat(wp[i].p_W()[0]) << ' ' << dat(wp[i].p_W()[1]) << ' ' << dat(wp[i].acceptance_radius_m()) << " \"" << i
-            << "\"\n";
-      }
-    }
-    if (run.flightplans.empty() || run.flightplans.front().waypoints().empty()) wps << "NaN NaN NaN \"\"\n";
-    write_file(data_dir + "/truth.dat", truth.str());
-    write_file(data_dir + "/estimate.dat", est.str());
-    write_file(data_dir + "/waypoints.dat", wps.str());
-
-    // Equal scales on both axes; the shorter span is widened so that a straight leg still fills
-    // the (landscape) canvas instead of becoming a sliver.
-    double n_lo = 1e300, n_hi = -1e300, e_lo = 1e300, e_hi = -1e300;
-    auto extend = [&](double n, double e, double r) {
-      if (!std::isfinite(n) || !std::isfinite(e)) return;
-      r = std::isfinite(r) ? r : 0.0;
-      n_lo = std::min(n_lo, n - r);
-      n_hi = std::max(n_hi, n + r);
-      e_lo = std::min(e_lo, e - r);
-      e_hi = std::max(e_hi, e + r);
-    };
-    for (const auto& s : run.truth) extend(s.msg.p_WB()[0], s.msg.p_WB()[1], 0.0);
-    if (!run.flightplans.empty()) {
-      for (const auto& w : run.flightplans.front().waypoints()) extend(w.p_W()[0], w.p_W()[1], w.acceptance_radius_m());
-    }
-    if (n_lo > n_hi) n_lo = -1, n_hi = 1, e_lo = -1, e_hi = 1;
-    const double aspect = 1.5;  // east span / north span of the plot area
-    double n_span = std::max(n_hi - n_lo, 0.5) * 1.1, e_span = std::max(e_hi - e_lo, 0.5) * 1.1;
-    if (e_span < aspect * n_span) e_span = aspect * n_span;
-    else n_span = e_span / aspect;
-    const double n_mid = 0.5 * (n_lo + n_hi), e_mid = 0.5 * (e_lo + e_hi);
-    const std::string ranges = "set xrange [" + num(e_mid - e_span / 2) + ":" + num(e_mid + e_span / 2) + "]\nset yrange [" +
-                               num(n_mid - n_span / 2) + ":" + num(n_mid + n_span / 2) + "]\n";
-    plots.push_back({"top_view.png", "Top view (north up, east right): truth and estimated path, waypoints with their acceptance circles.",
-                     "set title 'Top view'\nset xlabel 'east [m]'\nset ylabel 'north [m]'\nset size ratio -1\nset grid\n"
-                     "set key top left box opaque\n" + ranges +
-                     "plot 'data/waypoints.dat' using 2:1:3 with circles lc rgb '#9fb7d9' fs transparent solid 0.25 title 'acceptance', \\\n"
-                     "     'data/truth.dat' using 3:2 with lines lw 2 lc rgb '#1f4e9a' title 'truth', \\\n"
-                     "     'data/estimate.dat' using 3:2 with lines dt 2 lc rgb '#d9661f' title 'estimate', \\\n"
-                     "     'data/waypoints.dat' using 2:1 with points pt 7 ps 1.2 lc rgb 'black' title 'waypoint', \\\n"
-                     "     'data/waypoints.dat' using 2:1:4 with labels offset 1.2,1.2 notitle\n"});
-    plots.push_back({"position_speed.png", "Position components (NED, truth solid, estimate dashed) and speed against time.",
-                     "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 't [s]'\n"
-                     "set title 'Position'\nset ylabel 'position [m]'\n"
-                     "plot 'data/truth.dat' using 1:2 with lines lw 2 lc rgb '#1f4e9a' title 'north', \\\n"
-                     "     'data/truth.dat' using 1:3 with lines lw 2 lc rgb '#2a9a3a' title 'east', \\\n"
-                     "     'data/truth.dat' using 1:4 with lines lw 2 lc rgb '#a31515' title 'down', \\\n"
-                     "     'data/estimate.dat' using 1:2 with lines dt 2 lc rgb '#1f4e9a' title 'north est.', \\\n"
-                     "     'data/estimate.dat' using 1:3 with lines dt 2 lc rgb '#2a9a3a' title 'east est.', \\\n"
-                     "     'data/estimate.dat' using 1:4 with lines dt 2 lc rgb '#a31515' title 'down est.'\n"
-                     "set title 'Speed'\nset ylabel 'speed [m/s]'\n"
-                     "plot 'data/truth.dat' using 1:5 with lines lw 2 lc rgb '#1f4e9a' title 'truth', \\\n"
-                     "     'data/estimate.dat' using 1:5 with lines dt 2 lc rgb '#d9661f' title 'estimate'\n"
-                     "unset multiplot\n"});
-
-    std::ostringstream sp;
-    sp << "# t_s roll_cmd_deg pitch_cmd_deg\n";
-    for (const auto& s : run.setpoints) {
-      const auto [roll, pitch] = roll_pitch(s.msg.q_WB());
-      sp << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(roll * kRadToDeg) << ' ' << dat(pitch * kRadToDeg) << '\n';
-    }
-    if (run.setpoints.empty()) sp << "NaN NaN NaN\n";
-    write_file(data_dir + "/setpoint.dat", sp.str());
-    plots.push_back({"attitude.png", "Commanded (guidance/attitude_setpoint) and measured (sim/truth) pitch and roll.",
-                     "set multiplot layout 2,1\nset grid\nset key outside right top\nset xlabel 't [s]'\n"
-                     "set title 'Pitch'\nset ylabel 'pitch [deg]'\n"
-                     "plot 'data/setpoint.dat' using 1:3 with lines lw 1.5 lc rgb '#d9661f' title 'commanded', \\\n"
-                     "     'data/truth.dat' using 1:7 with lines lw 1.5 lc rgb '#1f4e9a' title 'measured'\n"
-                     "set title 'Roll'\nset ylabel 'roll [deg]'\n"
-                     "plot 'data/setpoint.dat' using 1:2 with lines lw 1.5 lc rgb '#d9661f' title 'commanded', \\\n"
-                     "     'data/truth.dat' using 1:6 with lines lw 1.5 lc rgb '#1f4e9a' title 'measured'\n"
-                     "unset multiplot\n"});
+    write_flight_data(run, data_dir);
+    add_flight_plots(top_view_ranges(run), plots);
+    add_attitude_plot(run, data_dir, plots);
   }
-
-  // Predicted arrival and switching times, referred to the start of their leg: flat while the
-  // prediction is stable (thesis Fig. 5 and 15). A blank line starts a new leg's line.
-  bool any_prediction = false;
-  {
-    std::ostringstream ar;
-    ar << "# t_s arrival_since_leg_start_s switch_since_leg_start_s\n";
-    std::int64_t leg_start = 0;
-    std::uint32_t plan = 0, lap = 0, wp = 0;
-    bool first = true;
-    for (const auto& s : run.status) {
-      const auto& m = s.msg;
-      if (first || m.plan_id() != plan || m.lap() != lap || m.waypoint_index() != wp) {
-        if (!first) ar << '\n';
-        first = false;
-        plan = m.plan_id();
-        lap = m.lap();
-        wp = m.waypoint_index();
-        leg_start = s.stamp_ns;
-      }
-      const double since = double(s.stamp_ns - leg_start) * 1e-9;
-      any_prediction = any_prediction || std::isfinite(m.arrival_time_s());
-      ar << dat(seconds(s.stamp_ns, t0)) << ' ' << dat(since + m.arrival_time_s()) << ' '
-         << dat(since + m.switch_time_s()) << '\n';
-    }
-    std::ostringstream measured;
-    measured << "# t_s time_of_arrival_s (measured, metrics.json legs)\n";
-    bool any_measured = false;
-    if (metrics.contains("legs") && metrics["legs"].is_array()) {
-      for (const auto& leg : metrics["legs"]) {
-        if (!leg.value("time_of_arrival_s", json()).is_number() || !leg.value("start_s", json()).is_number()) continue;
-        const double toa = leg["time_of_arrival_s"].get<double>();
-        measured << dat(leg["start_s"].get<double>() + toa) << ' ' << dat(toa) << '\n';
-        any_measured = true;
-      }
-    }
-    if (!any_measured) measured << "NaN NaN\n";
-    if (any_prediction) {
-      write_file(data_dir + "/arrival.dat", ar.str());
-      write_file(data_dir + "/arrival_measured.dat", measured.str());
-      plots.push_back({"arrival.png",
-                       "Predicted time of arrival and switching time from guidance/status, corrected for the time elapsed "
-                       "in the leg ((t - t_leg_start) + predicted); flat while the prediction is stable. Crosses: the "
-                       "measured time of arrival of each leg.",
-                       "set title 'Predicted time of arrival (corrected for elapsed time)'\nset grid\n"
-                       "set key outside right top\nset xlabel 't [s]'\nset ylabel 'time since leg start [s]'\n"
-                       "plot 'data/arrival.dat' using 1:2 with lines lw 2 lc rgb '#1f4e9a' title 'arrival', \\\n"
-                       "     'data/arrival.dat' using 1:3 with lines lw 1.5 dt 2 lc rgb '#d9661f' title 'switching', \\\n"
-                       "     'data/arrival_measured.dat' using 1:2 with points pt 2 ps 2 lw 2 lc rgb 'black' title 'measured arrival'\n"});
-    }
-  }
-
-  if (metrics.contains("topics") && metrics["topics"].is_object() && !metrics["topics"].empty()) {
-    std::ostringstream rt;
-    rt << "# index topic rate_hz\n";
-    int i = 0;
-    for (const auto& [topic, t] : metrics["topics"].items()) {
-      const double rate = t.value("rate_hz", json(0.0)).is_number() ? t["rate_hz"].get<double>() : 0.0;
-      rt << i++ << " \"" << topic << "\" " << dat(rate) << '\n';
-    }
-    write_file(data_dir + "/rates.dat", rt.str());
-    plots.push_back({"topic_rates.png", "Achieved rate per topic (samples over the recorded span, metrics.json topics).",
-                     "set title 'Topic rates'\nset grid ytics\nset logscale y\nset yrange [0.5:*]\n"
-                     "set ylabel 'rate [Hz]'\nset style fill solid 0.8\nset boxwidth 0.7\nset xtics rotate by -40 left\n"
-                     "set bmargin 9\nunset key\n"
-                     "plot 'data/rates.dat' using 1:3:xtic(2) with boxes lc rgb '#1f4e9a', \\\n"
-                     "     'data/rates.dat' using 1:3:(sprintf('%.0f', $3)) with labels offset 0,0.7 font ',8'\n"});
-  }
+  add_arrival_plot(run, metrics, data_dir, plots);
+  add_rates_plot(metrics, data_dir, plots);
   return plots;
 }
 
