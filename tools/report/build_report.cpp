@@ -277,9 +277,8 @@ std::string cell(const json& v) {
 
 json get(const json& m, const char* key) { return m.is_object() && m.contains(key) ? m[key] : json(); }
 
-std::string page(const std::string& run_dir, const json& m, const RunData& run, const ReportResult& plots,
-                 const std::vector<Plot>& drawn) {
-  std::ostringstream h;
+// The page head, the title and the outcome with the run's own keys.
+void write_outcome(std::ostream& h, const json& m, const std::string& run_dir) {
   const std::string scenario = get(m, "scenario").is_string() ? m["scenario"].get<std::string>() : "";
   const std::string outcome = get(m, "outcome").is_string() ? m["outcome"].get<std::string>() : "unknown";
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>swiftlet run "
@@ -296,7 +295,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
     h << "<tr><th class=\"l\">" << k << "</th><td class=\"l\">" << cell(get(m, k)) << "</td></tr>\n";
   }
   h << "<tr><th class=\"l\">run directory</th><td class=\"l\">" << html_escape(run_dir) << "</td></tr>\n</table>\n";
+}
 
+// The scenario file as the run directory holds it.
+void write_scenario(std::ostream& h, const std::string& run_dir) {
   h << "<h2>Scenario</h2>\n";
   std::ifstream sf(run_dir + "/scenario.yaml");
   if (sf) {
@@ -306,7 +308,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   } else {
     h << "<p>No scenario.yaml in the run directory.</p>\n";
   }
+}
 
+// The expectations of the scenario and whether each held.
+void write_expectations(std::ostream& h, const json& m) {
   h << "<h2>Expectations</h2>\n";
   const json ex = get(m, "expectations");
   if (ex.is_array() && !ex.empty()) {
@@ -321,7 +326,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   } else {
     h << "<p>The scenario states no expectations.</p>\n";
   }
+}
 
+// The legs table, with the definitions of its columns.
+void write_legs(std::ostream& h, const json& m) {
   h << "<h2>Legs</h2>\n";
   const json legs = get(m, "legs");
   if (legs.is_array() && !legs.empty()) {
@@ -358,7 +366,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
     h << "<p>No legs were flown" << (why.is_string() && !why.get<std::string>().empty() ? ": " + html_escape(why.get<std::string>()) : std::string())
       << ".</p>\n";
   }
+}
 
+// The laps table.
+void write_laps(std::ostream& h, const json& m) {
   h << "<h2>Laps</h2>\n";
   const json laps = get(m, "laps");
   if (laps.is_array() && !laps.empty()) {
@@ -377,7 +388,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   } else {
     h << "<p>No laps (not a circuit, or no lap was finished).</p>\n";
   }
+}
 
+// Count, rate, loss and latency per topic.
+void write_topics(std::ostream& h, const json& m, const RunData& run) {
   h << "<h2>Topics</h2>\n";
   const json topics = get(m, "topics");
   if (topics.is_object() && !topics.empty()) {
@@ -394,7 +408,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
       h << "<p>Lockstep: latencies are in sim time (the tick a sample was received in), not transport delays.</p>\n";
     }
   }
+}
 
+// The end-to-end latency, mocap to motor command.
+void write_e2e_latency(std::ostream& h, const json& m, const RunData& run) {
   h << "<h2>End-to-end latency (mocap to motor command)</h2>\n";
   const json e2e = get(m, "e2e_latency_us");
   if (e2e.is_object()) {
@@ -403,7 +420,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   } else {
     h << "<p>Not measured" << (run.lockstep() ? " in lockstep (sim time has no transport delay)" : "") << ".</p>\n";
   }
+}
 
+// The launcher's events.
+void write_events(std::ostream& h, const RunData& run) {
   h << "<h2>Events</h2>\n";
   if (!run.events.empty()) {
     h << "<table>\n<tr><th>t [s]</th><th class=\"l\">kind</th><th class=\"l\">detail</th></tr>\n";
@@ -417,7 +437,10 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
   } else {
     h << "<p>No events were recorded.</p>\n";
   }
+}
 
+// The plots gnuplot drew, or why some are missing.
+void write_plots(std::ostream& h, const ReportResult& plots, const std::vector<Plot>& drawn) {
   h << "<h2>Plots</h2>\n";
   if (!plots.plots_missing.empty()) {
     h << "<p class=\"note\">Plots are missing: " << html_escape(plots.plots_missing) << "</p>\n";
@@ -428,6 +451,20 @@ std::string page(const std::string& run_dir, const json& m, const RunData& run, 
     h << "<figure><img src=\"" << html_escape(rel) << "\" alt=\"" << html_escape(p.caption) << "\"><figcaption>"
       << html_escape(p.caption) << "</figcaption></figure>\n";
   }
+}
+
+std::string page(const std::string& run_dir, const json& m, const RunData& run, const ReportResult& plots,
+                 const std::vector<Plot>& drawn) {
+  std::ostringstream h;
+  write_outcome(h, m, run_dir);
+  write_scenario(h, run_dir);
+  write_expectations(h, m);
+  write_legs(h, m);
+  write_laps(h, m);
+  write_topics(h, m, run);
+  write_e2e_latency(h, m, run);
+  write_events(h, run);
+  write_plots(h, plots, drawn);
   h << "</body>\n</html>\n";
   return h.str();
 }
