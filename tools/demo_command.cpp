@@ -21,6 +21,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <thread>
@@ -51,12 +52,16 @@ std::string timestamp() {
   return buf;
 }
 
+std::string demo_out_dir(const DemoOptions& o) {
+  return std::filesystem::path(o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir)
+      .lexically_normal()
+      .string();
+}
+
 // The default demo: the rectangle circuit in real time with bang-bang, then with PID, and the
 // thesis's Table III comparison of the two.
 int run_rectangle_demo(const DemoOptions& o) {
-  const std::string out = std::filesystem::path(o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir)
-                              .lexically_normal()
-                              .string();
+  const std::string out = demo_out_dir(o);
   std::vector<std::string> dirs;
   int rc = 0;
   for (const char* controller : {"bangbang", "pid"}) {
@@ -83,6 +88,142 @@ int run_rectangle_demo(const DemoOptions& o) {
   return rc;
 }
 
+using Children = std::vector<std::unique_ptr<ChildProcess>>;
+
+// The plant and the attitude loop (and mocap and the estimator with --estimator), each with the
+// vehicle file and the demo's overrides.
+Children start_step_processes(const DemoOptions& o, int domain, const std::string& logs) {
+  const std::vector<std::string> common = {"--domain", std::to_string(domain), "--log-dir", logs};
+  auto start = [&](const std::string& name, const std::vector<std::string>& sets) {
+    std::vector<std::string> argv = {sibling_executable("swiftlet_" + name)};
+    argv.insert(argv.end(), common.begin(), common.end());
+    for (const auto& s : sets) {
+      argv.push_back("--set");
+      argv.push_back(s);
+    }
+    return std::make_unique<ChildProcess>(argv, std::map<std::string, std::string>{}, logs + "/" + name + ".out");
+  };
+  std::vector<std::string> plant_set = o.plant_set;
+  plant_set.insert(plant_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
+  Children children;
+  children.push_back(start("plant", plant_set));
+  std::vector<std::string> attitude_set = o.attitude_set;
+  attitude_set.insert(attitude_set.begin(), std::string("attitude_source=") + (o.estimator ? "estimator" : "truth"));
+  attitude_set.insert(attitude_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
+  children.push_back(start("attitude", attitude_set));
+  if (o.estimator) {
+    children.push_back(start("mocap", {"mocap.rate_hz=" + std::to_string(o.mocap_rate_hz)}));
+    children.push_back(start("estimator", {"vehicle_file=" + resolve_deploy_path(o.vehicle)}));
+  }
+  return children;
+}
+
+// The first child that ended, in words; empty while every one runs.
+std::string first_ended(Children& children, const std::string& logs) {
+  for (auto& c : children) {
+    if (auto s = c->poll()) return c->program() + " ended early (" + s->describe() + "); see " + logs;
+  }
+  return {};
+}
+
+// Polls until discovered() holds; false, having said why, when a child ends first, the wait
+// times out or a signal stops the executor.
+bool wait_for_discovery(const std::function<bool()>& discovered, Children& children, const std::string& logs,
+                        const RealTimeExecutor& executor, double timeout_s, int domain) {
+  const auto discovery_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!discovered()) {
+    if (const auto e = first_ended(children, logs); !e.empty()) {
+      std::cerr << "demo: " << e << "\n";
+      return false;
+    }
+    if (std::chrono::steady_clock::now() > discovery_end || executor.stopped()) {
+      std::cerr << "demo: the plant and attitude processes were not discovered within " << timeout_s << " s (domain "
+                << domain << ")\n";
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// What the vehicle is flown on: position m and velocity m/s in world NED, attitude body to world.
+struct FlownState {
+  Eigen::Vector3d p_WB;
+  Eigen::Vector3d v_WB_W;
+  Eigen::Quaterniond q_WB;
+};
+
+// From a StateEstimate or a GroundTruth, which name these fields alike.
+template <class Sample>
+FlownState flown_state(const Sample& s) {
+  return {to_eigen(s.p_WB()), to_eigen(s.v_WB_W()), to_quat(s.q_WB())};
+}
+
+// The setpoints of the step sequence: each step's attitude (held over the start point when the
+// sequence asks for it) with the thrust that holds its altitude.
+class StepPilot {
+ public:
+  StepPilot(const StepSequence& seq, const sim::VehicleParams& vehicle, const Eigen::Vector3d& p_start)
+      : seq_(seq), vehicle_(vehicle), p_start_(p_start) {}
+
+  // m, NED: where the vehicle should be at t s into the sequence.
+  Eigen::Vector3d hold_point(double t) const { return Eigen::Vector3d(p_start_.x(), p_start_.y(), seq_.z_ref(t)); }
+
+  // The setpoint at t s into the sequence for the vehicle as flown; says when a new step begins.
+  msg::AttitudeSetpoint setpoint(double t, std::int64_t now, const FlownState& flown) {
+    const Eigen::Vector3d& p_WB = flown.p_WB;
+    const Eigen::Vector3d& v_WB_W = flown.v_WB_W;
+    const int step = seq_.step_at(t);
+    if (step != last_step_ && step >= 0 && step < static_cast<int>(seq_.steps.size())) {
+      std::cout << "demo: t = " << std::fixed << std::setprecision(1) << t << " s  "
+                << seq_.steps[static_cast<std::size_t>(step)].name << "\n";
+    }
+    last_step_ = step;
+    const Eigen::Quaterniond q_d = seq_.hold_position ? position_hold_attitude(seq_.q_WB_desired(t), p_WB, v_WB_W,
+                                                                               hold_point(t), vehicle_.gravity_mps2)
+                                                      : seq_.q_WB_desired(t);
+    msg::AttitudeSetpoint sp;
+    sp.stamp_ns(static_cast<std::uint64_t>(now));
+    sp.q_WB(to_array(q_d));
+    sp.thrust_n(altitude_hold_thrust_n(vehicle_.mass_kg, vehicle_.gravity_mps2, vehicle_.max_collective_thrust_n(),
+                                       p_WB.z(), v_WB_W.z(), seq_.z_ref(t), flown.q_WB));
+    sp.w_WB_B_ff(nan_array<3>());
+    sp.source("demo-steps");
+    return sp;
+  }
+
+ private:
+  const StepSequence& seq_;
+  const sim::VehicleParams& vehicle_;
+  Eigen::Vector3d p_start_;
+  int last_step_ = -2;
+};
+
+// Stops the children; false when one did not stop cleanly (said on stderr).
+bool stop_children(Children& children) {
+  bool clean = true;
+  for (auto& c : children) {
+    const ExitStatus s = c->terminate();
+    if (!(s.exited && s.code == 0)) {
+      std::cerr << "demo: " << c->program() << " did not stop cleanly: " << s.describe() << "\n";
+      clean = false;
+    }
+  }
+  return clean;
+}
+
+// steps.md, and the table on stdout; false when a step missed its limit.
+bool write_step_results(const StepTracker& tracker, const std::string& out) {
+  const auto results = tracker.results();
+  const std::string table = format_results(results);
+  std::ofstream(out + "/steps.md") << table;
+  std::cout << "\n" << table << "\ndemo: results in " << report::display_path(out + "/steps.md") << "\n";
+  bool passed = true;
+  for (const auto& r : results) passed = passed && r.passed;
+  return passed;
+}
+
+// --steps: the attitude-step sequence flown over the plant and the INDI loop, in real time.
 int run_demo(const DemoOptions& options) {
   if (!options.steps) return run_rectangle_demo(options);
   DemoOptions o = options;
@@ -97,71 +238,28 @@ int run_demo(const DemoOptions& options) {
     return params::kParamErrorExitCode;
   }
   const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
-  const std::string out = std::filesystem::path(o.out_dir.empty() ? deploy_dir() + "/../runs/demo-" + timestamp() : o.out_dir)
-                              .lexically_normal()
-                              .string();
+  const std::string out = demo_out_dir(o);
   const std::string logs = out + "/logs";
   std::filesystem::create_directories(logs);
 
   RealTimeExecutor executor;
   ShutdownSignals signals([&](int) { executor.stop(); });
-
-  const std::vector<std::string> common = {"--domain", std::to_string(domain), "--log-dir", logs};
-  auto start = [&](const std::string& name, const std::vector<std::string>& sets) {
-    std::vector<std::string> argv = {sibling_executable("swiftlet_" + name)};
-    argv.insert(argv.end(), common.begin(), common.end());
-    for (const auto& s : sets) {
-      argv.push_back("--set");
-      argv.push_back(s);
-    }
-    return std::make_unique<ChildProcess>(argv, std::map<std::string, std::string>{}, logs + "/" + name + ".out");
-  };
-  std::vector<std::string> plant_set = o.plant_set;
-  plant_set.insert(plant_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
-  std::vector<std::unique_ptr<ChildProcess>> children;
-  children.push_back(start("plant", plant_set));
-  std::vector<std::string> attitude_set = o.attitude_set;
-  attitude_set.insert(attitude_set.begin(), std::string("attitude_source=") + (o.estimator ? "estimator" : "truth"));
-  attitude_set.insert(attitude_set.begin(), "vehicle_file=" + resolve_deploy_path(o.vehicle));
-  children.push_back(start("attitude", attitude_set));
-  if (o.estimator) {
-    children.push_back(start("mocap", {"mocap.rate_hz=" + std::to_string(o.mocap_rate_hz)}));
-    children.push_back(start("estimator", {"vehicle_file=" + resolve_deploy_path(o.vehicle)}));
-  }
+  Children children = start_step_processes(o, domain, logs);
 
   Node node(NodeOptions{"demo", domain, ""});
   auto setpoint_pub = node.publisher(topics::kAttitudeSetpoint);
   auto truth_sub = node.subscriber(topics::kTruth);
   auto state_sub = node.subscriber(topics::kState, 0);
-
-  auto child_died = [&]() -> std::string {
-    for (auto& c : children) {
-      if (auto s = c->poll()) return c->program() + " ended early (" + s->describe() + "); see " + logs;
-    }
-    return {};
-  };
   std::cout << "demo: plant, attitude" << (o.estimator ? ", mocap (" + std::to_string(o.mocap_rate_hz) + " Hz), estimator" : "")
             << " on DDS domain " << domain << ", logs in " << report::display_path(logs) << "\n";
-  const auto discovery_end = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.discovery_timeout_s);
-  while (!(truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0 &&
-           (!o.estimator || state_sub->received() > 0))) {
-    if (const auto e = child_died(); !e.empty()) {
-      std::cerr << "demo: " << e << "\n";
-      return 1;
-    }
-    if (std::chrono::steady_clock::now() > discovery_end || executor.stopped()) {
-      std::cerr << "demo: the plant and attitude processes were not discovered within " << o.discovery_timeout_s
-                << " s (domain " << domain << ")\n";
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  const auto discovered = [&] {
+    return truth_sub->received() > 0 && setpoint_pub->matched_subscribers() > 0 && (!o.estimator || state_sub->received() > 0);
+  };
+  if (!wait_for_discovery(discovered, children, logs, executor, o.discovery_timeout_s, domain)) return 1;
 
   StepTracker tracker(seq);
   const std::int64_t t0 = executor.now_ns();
-  const Eigen::Vector3d p_start = to_eigen(truth_sub->latest()->p_WB());
-  auto hold_point = [&](double t) { return Eigen::Vector3d(p_start.x(), p_start.y(), seq.z_ref(t)); };
-  int last_step = -2;
+  StepPilot pilot(seq, vehicle, to_eigen(truth_sub->latest()->p_WB()));
   std::string failure;
   executor.add_periodic("setpoints", 512.0, [&](std::int64_t now) {
     const double t = ns_to_s(now - t0);
@@ -171,41 +269,14 @@ int run_demo(const DemoOptions& options) {
     }
     truth_sub->drain([&](const msg::GroundTruth& s) {
       const double ts = ns_to_s(static_cast<std::int64_t>(s.stamp_ns()) - t0);
-      const double p_error = seq.hold_position ? (to_eigen(s.p_WB()) - hold_point(ts)).norm() : 0.0;
+      const double p_error = seq.hold_position ? (to_eigen(s.p_WB()) - pilot.hold_point(ts)).norm() : 0.0;
       tracker.add(ts, to_quat(s.q_WB()), p_error);
     });
     // The vehicle is flown on what it would know: the estimate when one runs, else truth.
-    Eigen::Vector3d p_WB, v_WB_W;
-    Eigen::Quaterniond q_WB;
-    if (o.estimator) {
-      const auto est = state_sub->latest();
-      p_WB = to_eigen(est->p_WB());
-      v_WB_W = to_eigen(est->v_WB_W());
-      q_WB = to_quat(est->q_WB());
-    } else {
-      const auto truth = truth_sub->latest();
-      p_WB = to_eigen(truth->p_WB());
-      v_WB_W = to_eigen(truth->v_WB_W());
-      q_WB = to_quat(truth->q_WB());
-    }
-    const int step = seq.step_at(t);
-    if (step != last_step && step >= 0 && step < static_cast<int>(seq.steps.size())) {
-      std::cout << "demo: t = " << std::fixed << std::setprecision(1) << t << " s  "
-                << seq.steps[static_cast<std::size_t>(step)].name << "\n";
-    }
-    last_step = step;
-    const Eigen::Quaterniond q_d = seq.hold_position ? position_hold_attitude(seq.q_WB_desired(t), p_WB, v_WB_W,
-                                                                              hold_point(t), vehicle.gravity_mps2)
-                                                     : seq.q_WB_desired(t);
-    msg::AttitudeSetpoint sp;
-    sp.stamp_ns(static_cast<std::uint64_t>(now));
-    sp.q_WB(to_array(q_d));
-    sp.thrust_n(altitude_hold_thrust_n(vehicle.mass_kg, vehicle.gravity_mps2, vehicle.max_collective_thrust_n(),
-                                       p_WB.z(), v_WB_W.z(), seq.z_ref(t), q_WB));
-    sp.w_WB_B_ff(nan_array<3>());
-    sp.source("demo-steps");
+    const FlownState flown = o.estimator ? flown_state(*state_sub->latest()) : flown_state(*truth_sub->latest());
+    msg::AttitudeSetpoint sp = pilot.setpoint(t, now, flown);
     setpoint_pub->publish(sp);
-    if (const auto e = child_died(); !e.empty()) {
+    if (const auto e = first_ended(children, logs); !e.empty()) {
       failure = e;
       executor.stop();
     }
@@ -213,24 +284,12 @@ int run_demo(const DemoOptions& options) {
   std::cout << "demo: flying " << seq.steps.size() << " steps (" << seq.total_s() << " s, take-off included)\n";
   executor.spin();
 
-  bool clean = true;
-  for (auto& c : children) {
-    const ExitStatus s = c->terminate();
-    if (!(s.exited && s.code == 0)) {
-      std::cerr << "demo: " << c->program() << " did not stop cleanly: " << s.describe() << "\n";
-      clean = false;
-    }
-  }
+  const bool clean = stop_children(children);
   if (!failure.empty()) {
     std::cerr << "demo: " << failure << "\n";
     return 1;
   }
-  const auto results = tracker.results();
-  const std::string table = format_results(results);
-  std::ofstream(out + "/steps.md") << table;
-  std::cout << "\n" << table << "\ndemo: results in " << report::display_path(out + "/steps.md") << "\n";
-  bool passed = true;
-  for (const auto& r : results) passed = passed && r.passed;
+  const bool passed = write_step_results(tracker, out);
   if (o.check && !passed) {
     std::cerr << "demo: a step missed its limit\n";
     return 1;
