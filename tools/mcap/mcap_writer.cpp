@@ -236,6 +236,66 @@ void Writer::add_metadata(const std::string& name, const std::map<std::string, s
   emit(r);
 }
 
+std::vector<std::string> Writer::chunk_index_records() const {
+  std::vector<std::string> records;
+  for (const auto& e : chunk_index_) {
+    std::string c;
+    u64(c, e.start_time);
+    u64(c, e.end_time);
+    u64(c, e.offset);
+    u64(c, e.length);
+    count_map(c, e.index_offsets);
+    u64(c, e.index_length);
+    str(c, "");
+    u64(c, e.uncompressed_size);  // compressed_size: the same, uncompressed
+    u64(c, e.uncompressed_size);
+    records.push_back(record(kChunkIndex, c));
+  }
+  return records;
+}
+
+std::vector<std::string> Writer::attachment_index_records() const {
+  std::vector<std::string> records;
+  for (const auto& e : attachment_index_) {
+    std::string c;
+    u64(c, e.offset);
+    u64(c, e.length);
+    u64(c, e.log_time);
+    u64(c, e.create_time);
+    u64(c, e.data_size);
+    str(c, e.name);
+    str(c, e.media_type);
+    records.push_back(record(kAttachmentIndex, c));
+  }
+  return records;
+}
+
+std::vector<std::string> Writer::metadata_index_records() const {
+  std::vector<std::string> records;
+  for (const auto& e : metadata_index_) {
+    std::string c;
+    u64(c, e.offset);
+    u64(c, e.length);
+    str(c, e.name);
+    records.push_back(record(kMetadataIndex, c));
+  }
+  return records;
+}
+
+std::string Writer::statistics_record() const {
+  std::string c;
+  u64(c, message_count_);
+  u16(c, static_cast<std::uint16_t>(schema_records_.size()));
+  u32(c, static_cast<std::uint32_t>(channel_records_.size()));
+  u32(c, static_cast<std::uint32_t>(attachment_index_.size()));
+  u32(c, static_cast<std::uint32_t>(metadata_index_.size()));
+  u32(c, static_cast<std::uint32_t>(chunk_index_.size()));
+  u64(c, message_count_ ? first_time_ : 0);
+  u64(c, message_count_ ? last_time_ : 0);
+  count_map(c, channel_counts_);
+  return record(kStatistics, c);
+}
+
 void Writer::finish() {
   if (finished_) return;
   finished_ = true;
@@ -258,62 +318,10 @@ void Writer::finish() {
   };
   group(kSchema, schema_records_);
   group(kChannel, channel_records_);
-  {
-    std::vector<std::string> records;
-    for (const auto& e : chunk_index_) {
-      std::string c;
-      u64(c, e.start_time);
-      u64(c, e.end_time);
-      u64(c, e.offset);
-      u64(c, e.length);
-      count_map(c, e.index_offsets);
-      u64(c, e.index_length);
-      str(c, "");
-      u64(c, e.uncompressed_size);  // compressed_size: the same, uncompressed
-      u64(c, e.uncompressed_size);
-      records.push_back(record(kChunkIndex, c));
-    }
-    group(kChunkIndex, records);
-  }
-  {
-    std::vector<std::string> records;
-    for (const auto& e : attachment_index_) {
-      std::string c;
-      u64(c, e.offset);
-      u64(c, e.length);
-      u64(c, e.log_time);
-      u64(c, e.create_time);
-      u64(c, e.data_size);
-      str(c, e.name);
-      str(c, e.media_type);
-      records.push_back(record(kAttachmentIndex, c));
-    }
-    group(kAttachmentIndex, records);
-  }
-  {
-    std::vector<std::string> records;
-    for (const auto& e : metadata_index_) {
-      std::string c;
-      u64(c, e.offset);
-      u64(c, e.length);
-      str(c, e.name);
-      records.push_back(record(kMetadataIndex, c));
-    }
-    group(kMetadataIndex, records);
-  }
-  {
-    std::string c;
-    u64(c, message_count_);
-    u16(c, static_cast<std::uint16_t>(schema_records_.size()));
-    u32(c, static_cast<std::uint32_t>(channel_records_.size()));
-    u32(c, static_cast<std::uint32_t>(attachment_index_.size()));
-    u32(c, static_cast<std::uint32_t>(metadata_index_.size()));
-    u32(c, static_cast<std::uint32_t>(chunk_index_.size()));
-    u64(c, message_count_ ? first_time_ : 0);
-    u64(c, message_count_ ? last_time_ : 0);
-    count_map(c, channel_counts_);
-    group(kStatistics, {record(kStatistics, c)});
-  }
+  group(kChunkIndex, chunk_index_records());
+  group(kAttachmentIndex, attachment_index_records());
+  group(kMetadataIndex, metadata_index_records());
+  group(kStatistics, {statistics_record()});
   const std::uint64_t summary_offset_start = summary_start + summary.size();
   for (const auto& [op, range] : groups) {
     std::string c;

@@ -76,6 +76,11 @@ class Writer {
 
   void emit(const std::string& bytes);  // to the stream, counted into the data section CRC
   void close_chunk();
+  // The summary's records of each kind, serialized.
+  std::vector<std::string> chunk_index_records() const;
+  std::vector<std::string> attachment_index_records() const;
+  std::vector<std::string> metadata_index_records() const;
+  std::string statistics_record() const;
 
   std::ostream& out_;
   Options options_;
