@@ -60,6 +60,73 @@ std::uint32_t crc_of(const std::string& s, std::size_t from, std::size_t n) {
   return crc32({reinterpret_cast<const unsigned char*>(s.data()) + from, n});
 }
 
+Schema read_schema(Cursor& r) {
+  Schema s;
+  s.id = static_cast<std::uint16_t>(r.uint(2));
+  s.name = r.str();
+  s.encoding = r.str();
+  s.data = r.str();
+  return s;
+}
+
+Channel read_channel(Cursor& r) {
+  Channel ch;
+  ch.id = static_cast<std::uint16_t>(r.uint(2));
+  ch.schema_id = static_cast<std::uint16_t>(r.uint(2));
+  ch.topic = r.str();
+  ch.message_encoding = r.str();
+  ch.metadata = r.string_map();
+  return ch;
+}
+
+Message read_message(Cursor& r) {
+  Message m;
+  m.channel_id = static_cast<std::uint16_t>(r.uint(2));
+  m.sequence = static_cast<std::uint32_t>(r.uint(4));
+  m.log_time = r.uint(8);
+  m.publish_time = r.uint(8);
+  m.data = r.rest();
+  return m;
+}
+
+// The attachment whose record's content starts at start of d, its CRC checked.
+Attachment read_attachment(Cursor& r, const std::string& d, std::size_t start, const std::string& what) {
+  Attachment a;
+  a.log_time = r.uint(8);
+  a.create_time = r.uint(8);
+  a.name = r.str();
+  a.media_type = r.str();
+  a.data = r.bytes(static_cast<std::size_t>(r.uint(8)));
+  const std::size_t crc_at = r.at();
+  const auto crc = static_cast<std::uint32_t>(r.uint(4));
+  if (crc != 0 && crc_of(d, start, crc_at - start) != crc) throw ReadError(what + ": attachment " + a.name + " fails its CRC");
+  return a;
+}
+
+bool read_records(const std::string& d, std::size_t begin, std::size_t end, const ReadHandlers& h, const std::string& what,
+                  bool in_chunk);
+
+// The records of the chunk whose record's content starts at start of d, after its sizes and
+// CRC are checked.
+void read_chunk(Cursor& r, const std::string& d, std::size_t start, const ReadHandlers& h, const std::string& what) {
+  r.uint(8);
+  r.uint(8);
+  const auto uncompressed_size = r.uint(8);
+  const auto crc = static_cast<std::uint32_t>(r.uint(4));
+  const std::string compression = r.str();
+  const auto n = static_cast<std::size_t>(r.uint(8));
+  const std::size_t records = r.at();
+  r.bytes(n);
+  if (!compression.empty()) {
+    throw ReadError(what + ": the chunk at offset " + std::to_string(start - 9) + " is compressed with " + compression +
+                    ", which this reader does not decompress (write the file with uncompressed chunks, e.g. `mcap "
+                    "convert --compression none`)");
+  }
+  if (uncompressed_size != n) throw ReadError(what + ": a chunk's sizes disagree");
+  if (crc != 0 && crc_of(d, records, n) != crc) throw ReadError(what + ": the chunk at offset " + std::to_string(start - 9) + " fails its CRC");
+  read_records(d, records, records + n, h, what, true);
+}
+
 // Reads the records in [begin, end) of d; returns false at Data End or Footer.
 bool read_records(const std::string& d, std::size_t begin, std::size_t end, const ReadHandlers& h, const std::string& what,
                   bool in_chunk) {
@@ -73,65 +140,27 @@ bool read_records(const std::string& d, std::size_t begin, std::size_t end, cons
     c.bytes(static_cast<std::size_t>(len));
     switch (op) {
       case 0x03: {
-        Schema s;
-        s.id = static_cast<std::uint16_t>(r.uint(2));
-        s.name = r.str();
-        s.encoding = r.str();
-        s.data = r.str();
+        const Schema s = read_schema(r);
         if (h.schema) h.schema(s);
         break;
       }
       case 0x04: {
-        Channel ch;
-        ch.id = static_cast<std::uint16_t>(r.uint(2));
-        ch.schema_id = static_cast<std::uint16_t>(r.uint(2));
-        ch.topic = r.str();
-        ch.message_encoding = r.str();
-        ch.metadata = r.string_map();
+        const Channel ch = read_channel(r);
         if (h.channel) h.channel(ch);
         break;
       }
       case 0x05: {
-        Message m;
-        m.channel_id = static_cast<std::uint16_t>(r.uint(2));
-        m.sequence = static_cast<std::uint32_t>(r.uint(4));
-        m.log_time = r.uint(8);
-        m.publish_time = r.uint(8);
-        m.data = r.rest();
+        const Message m = read_message(r);
         if (h.message) h.message(m);
         break;
       }
-      case 0x06: {
+      case 0x06:
         if (in_chunk) throw ReadError(what + ": a chunk inside a chunk");
-        r.uint(8);
-        r.uint(8);
-        const auto uncompressed_size = r.uint(8);
-        const auto crc = static_cast<std::uint32_t>(r.uint(4));
-        const std::string compression = r.str();
-        const auto n = static_cast<std::size_t>(r.uint(8));
-        const std::size_t records = r.at();
-        r.bytes(n);
-        if (!compression.empty()) {
-          throw ReadError(what + ": the chunk at offset " + std::to_string(start - 9) + " is compressed with " + compression +
-                          ", which this reader does not decompress (write the file with uncompressed chunks, e.g. `mcap "
-                          "convert --compression none`)");
-        }
-        if (uncompressed_size != n) throw ReadError(what + ": a chunk's sizes disagree");
-        if (crc != 0 && crc_of(d, records, n) != crc) throw ReadError(what + ": the chunk at offset " + std::to_string(start - 9) + " fails its CRC");
-        read_records(d, records, records + n, h, what, true);
+        read_chunk(r, d, start, h, what);
         break;
-      }
       case 0x09: {
         if (in_chunk) throw ReadError(what + ": an attachment inside a chunk");
-        Attachment a;
-        a.log_time = r.uint(8);
-        a.create_time = r.uint(8);
-        a.name = r.str();
-        a.media_type = r.str();
-        a.data = r.bytes(static_cast<std::size_t>(r.uint(8)));
-        const std::size_t crc_at = r.at();
-        const auto crc = static_cast<std::uint32_t>(r.uint(4));
-        if (crc != 0 && crc_of(d, start, crc_at - start) != crc) throw ReadError(what + ": attachment " + a.name + " fails its CRC");
+        const Attachment a = read_attachment(r, d, start, what);
         if (h.attachment) h.attachment(a);
         break;
       }
