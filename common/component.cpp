@@ -88,6 +88,19 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(cpu_list_error);
 }
 
+void apply_scheduling(const CommonOptions& opts, spdlog::logger& log) {
+  if (const std::string err = apply_rt_priority(opts.rt_priority); !err.empty()) {
+    log.warn("--rt-priority {}: {}; running under the default scheduler", opts.rt_priority, err);
+  } else if (opts.rt_priority > 0) {
+    log.info("SCHED_FIFO priority {}", opts.rt_priority);
+  }
+  if (const std::string err = apply_cpu_affinity(opts.cpus); !err.empty()) {
+    log.warn("--cpus '{}': {}; running on every CPU", opts.cpus, err);
+  } else if (!opts.cpus.empty()) {
+    log.info("on CPUs {}", opts.cpus);
+  }
+}
+
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node) {
   LockstepOptions lo;
   lo.timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.lockstep_timeout_s * 1e9));

@@ -95,6 +95,27 @@ std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node);
 
 void add_common_options(CLI::App& app, CommonOptions& o);
 
+/// --rt-priority and --cpus for the calling thread (and every thread it starts afterwards); what
+/// fails is logged as a warning, and the process runs on under the defaults.
+void apply_scheduling(const CommonOptions& opts, spdlog::logger& log);
+
+/// The parameters from --params and --set: an exit code when the process is to stop here (2 on a
+/// bad value, said on stderr; 0 after --print-params), else none.
+template <class Params>
+std::optional<int> load_params(Params& p, const CommonOptions& opts, const char* default_name) {
+  try {
+    params::load(p, opts.params_file, opts.overrides);
+  } catch (const params::ParamError& e) {
+    std::cerr << default_name << ": parameter error: " << e.what() << "\n";
+    return params::kParamErrorExitCode;
+  }
+  if (opts.print_params) {
+    std::cout << params::dump(p) << "\n";
+    return 0;
+  }
+  return std::nullopt;
+}
+
 /// Runs a component until SIGINT/SIGTERM (hosted: Hosted::stop) or until it stops its executor.
 /// Exit codes: 0 clean stop, 1 runtime failure (DDS), 2 bad command line or parameters.
 template <class Params, class Make>
@@ -112,16 +133,7 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   }
 
   Params p;
-  try {
-    params::load(p, opts.params_file, opts.overrides);
-  } catch (const params::ParamError& e) {
-    std::cerr << default_name << ": parameter error: " << e.what() << "\n";
-    return params::kParamErrorExitCode;
-  }
-  if (opts.print_params) {
-    std::cout << params::dump(p) << "\n";
-    return 0;
-  }
+  if (const auto rc = load_params(p, opts, default_name)) return *rc;
 
   std::shared_ptr<spdlog::logger> log;
   try {
@@ -132,16 +144,7 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
     return params::kParamErrorExitCode;
   }
   // Before any other thread exists, so that DDS and the executor inherit it.
-  if (const std::string err = apply_rt_priority(opts.rt_priority); !err.empty()) {
-    log->warn("--rt-priority {}: {}; running under the default scheduler", opts.rt_priority, err);
-  } else if (opts.rt_priority > 0) {
-    log->info("SCHED_FIFO priority {}", opts.rt_priority);
-  }
-  if (const std::string err = apply_cpu_affinity(opts.cpus); !err.empty()) {
-    log->warn("--cpus '{}': {}; running on every CPU", opts.cpus, err);
-  } else if (!opts.cpus.empty()) {
-    log->info("on CPUs {}", opts.cpus);
-  }
+  apply_scheduling(opts, *log);
 
   // Signals are blocked before DDS starts its threads; the executor they stop comes later.
   StopLatch own_latch;
