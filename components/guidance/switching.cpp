@@ -221,27 +221,34 @@ SwitchResult solve_switch_bisection(const SwitchProblem& p, const BisectionSetti
   return r;
 }
 
+namespace {
+
+// The Newton start: log w of the closed-form root, with the losses frozen at constants.
+double first_guess_log_w(const SwitchProblem& p, ModelEvaluations& evaluations) {
+  if (!p.loss.speed_dependent()) {
+    const double guess_log_w = closed_form_log_w(p, p.loss.dp0_m, p.loss.dv0_mps);
+    evaluations.add();
+    return guess_log_w;
+  }
+  // Start from the uncompensated root and freeze the losses at its switch speed.
+  SwitchProblem plain = p;
+  plain.loss = {};
+  const double lw0 = closed_form_log_w(plain, 0.0, 0.0);
+  evaluations.add();
+  if (!std::isfinite(lw0)) return lw0;
+  const double vt = p.accel_mps2 / p.k_per_s;
+  const double vs = vt + (p.speed_mps - vt) * std::exp(std::min(lw0, 0.0));
+  const double guess_log_w = closed_form_log_w(p, p.loss.dp(vs), p.loss.dv(vs));
+  evaluations.add(2);
+  return guess_log_w;
+}
+
+}  // namespace
+
 SwitchResult solve_switch(const SwitchProblem& p, const RootSettings& s) {
   if (!validate(p).empty()) return invalid(p);
   SwitchResult r;
-  double guess_log_w = kNaN;
-  if (!p.loss.speed_dependent()) {
-    guess_log_w = closed_form_log_w(p, p.loss.dp0_m, p.loss.dv0_mps);
-    r.evaluations.add();
-  } else {
-    // Start from the uncompensated root and freeze the losses at its switch speed.
-    SwitchProblem plain = p;
-    plain.loss = {};
-    const double lw0 = closed_form_log_w(plain, 0.0, 0.0);
-    r.evaluations.add();
-    guess_log_w = lw0;
-    if (std::isfinite(lw0)) {
-      const double vt = p.accel_mps2 / p.k_per_s;
-      const double vs = vt + (p.speed_mps - vt) * std::exp(std::min(lw0, 0.0));
-      guess_log_w = closed_form_log_w(p, p.loss.dp(vs), p.loss.dv(vs));
-      r.evaluations.add(2);
-    }
-  }
+  const double guess_log_w = first_guess_log_w(p, r.evaluations);
 
   double ts = kNaN;
   if (guess_log_w == kInf || (std::isfinite(guess_log_w) && guess_log_w >= 0.0)) {
