@@ -45,19 +45,25 @@ std::optional<TransitionModel> transition_model_from(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+// The index of the first tick that brakes after one that accelerated; 0 when there is none.
+std::size_t first_switch(const std::vector<FlightSample>& trace) {
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    if (braking(trace[i].command.status.mode) && trace[i - 1].command.status.mode == g::Mode::Accelerate) return i;
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::optional<TransitionSample> measure_transition(const std::vector<FlightSample>& trace,
                                                    const g::VehicleParams& vehicle, std::string* why) {
   auto reject = [&](std::string reason) -> std::optional<TransitionSample> {
     if (why) *why = std::move(reason);
     return std::nullopt;
   };
-  std::size_t is = 0;
-  for (std::size_t i = 1; i < trace.size(); ++i) {
-    if (braking(trace[i].command.status.mode) && trace[i - 1].command.status.mode == g::Mode::Accelerate) {
-      is = i;
-      break;
-    }
-  }
+  const std::size_t is = first_switch(trace);
   if (is == 0) return reject("no accelerate -> brake switch");
 
   const g::GuidanceOutput& accel_cmd = trace[is - 1].command;
