@@ -244,6 +244,32 @@ bool parse_number(const std::string& s, double& x) {
   return r.ec == std::errc() && r.ptr == e && std::isfinite(x);
 }
 
+constexpr std::size_t kColumns = std::size(kTransitionColumns);
+
+// Where each column of kTransitionColumns is among the header's fields; false, with a problem
+// for each column the header lacks or repeats, when not every one is there once.
+bool read_header(const std::vector<Field>& fields, int line_no, std::size_t (&index)[kColumns], TransitionCsv& out) {
+  bool ok = true;
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    int found = 0;
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (fields[f].text == kTransitionColumns[c]) {
+        index[c] = f;
+        ++found;
+      }
+    }
+    if (found != 1) {
+      std::string need;
+      for (const char* n : kTransitionColumns) need += std::string(need.empty() ? "" : ",") + n;
+      out.problems.push_back({line_no, 0,
+                              std::string("header ") + (found == 0 ? "lacks" : "repeats") + " column '" +
+                                  kTransitionColumns[c] + "' (the header must name " + need + ")"});
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 TransitionCsv parse_transition_csv(const std::string& text) {
@@ -251,7 +277,6 @@ TransitionCsv parse_transition_csv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
-  constexpr std::size_t kColumns = std::size(kTransitionColumns);
   std::size_t index[kColumns] = {};
   std::size_t header_fields = 0;
   while (std::getline(in, line)) {
@@ -263,25 +288,7 @@ TransitionCsv parse_transition_csv(const std::string& text) {
     if (!out.header_ok) {
       // The first other line is the header; without it nothing can be read.
       header_fields = fields.size();
-      bool ok = true;
-      for (std::size_t c = 0; c < kColumns; ++c) {
-        int found = 0;
-        for (std::size_t f = 0; f < fields.size(); ++f) {
-          if (fields[f].text == kTransitionColumns[c]) {
-            index[c] = f;
-            ++found;
-          }
-        }
-        if (found != 1) {
-          std::string need;
-          for (const char* n : kTransitionColumns) need += std::string(need.empty() ? "" : ",") + n;
-          out.problems.push_back({line_no, 0,
-                                  std::string("header ") + (found == 0 ? "lacks" : "repeats") + " column '" +
-                                      kTransitionColumns[c] + "' (the header must name " + need + ")"});
-          ok = false;
-        }
-      }
-      if (!ok) return out;
+      if (!read_header(fields, line_no, index, out)) return out;
       out.header_ok = true;
       continue;
     }
