@@ -140,13 +140,9 @@ class Applier : public Prefixed {
   void number(const std::string& key, T& value, T min, T max, const char* doc) {
     static_assert(std::is_arithmetic_v<T>);
     const std::string k = full(key);
-    known_.push_back(k);
-    YAML::Node n = find(root_, k);
+    const YAML::Node n = declare(k);
     if (!n.IsDefined()) return;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
-      value = n.as<T>();
-    } catch (const YAML::Exception&) {
+    if (!scalar_as(n, value)) {
       throw ParamError(source_ + ": key '" + k + "': value " + describe(n) + " is not " + type_name<T>() +
                        "; allowed: [" + fmt(min) + ", " + fmt(max) + "] (" + doc + ")");
     }
@@ -155,8 +151,7 @@ class Applier : public Prefixed {
   template <class Vec>
   void vector(const std::string& key, Vec& value, double min, double max, const char* doc) {
     const std::string k = full(key);
-    known_.push_back(k);
-    YAML::Node n = find(root_, k);
+    const YAML::Node n = declare(k);
     if (!n.IsDefined()) return;
     const auto size = static_cast<std::size_t>(value.size());
     const std::string allowed = "allowed: a list of " + std::to_string(size) + " numbers in [" + fmt(min) + ", " +
@@ -179,13 +174,9 @@ class Applier : public Prefixed {
 
   void flag(const std::string& key, bool& value, const char* doc) {
     const std::string k = full(key);
-    known_.push_back(k);
-    YAML::Node n = find(root_, k);
+    const YAML::Node n = declare(k);
     if (!n.IsDefined()) return;
-    try {
-      if (!n.IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
-      value = n.as<bool>();
-    } catch (const YAML::Exception&) {
+    if (!scalar_as(n, value)) {
       throw ParamError(source_ + ": key '" + k + "': value " + describe(n) + " is not a boolean; allowed: true or false (" +
                        doc + ")");
     }
@@ -194,8 +185,7 @@ class Applier : public Prefixed {
   void choice(const std::string& key, std::string& value, std::initializer_list<const char*> allowed,
               const char* doc) {
     const std::string k = full(key);
-    known_.push_back(k);
-    YAML::Node n = find(root_, k);
+    const YAML::Node n = declare(k);
     if (!n.IsDefined()) return;
     std::vector<std::string> names(allowed.begin(), allowed.end());
     const std::string v = n.IsScalar() ? n.Scalar() : describe(n);
@@ -211,8 +201,7 @@ class Applier : public Prefixed {
 
   void text(const std::string& key, std::string& value, const char* doc) {
     const std::string k = full(key);
-    known_.push_back(k);
-    YAML::Node n = find(root_, k);
+    const YAML::Node n = declare(k);
     if (!n.IsDefined()) return;
     if (!n.IsScalar()) {
       throw ParamError(source_ + ": key '" + k + "': value " + describe(n) + " is not a string (" + doc + ")");
@@ -242,6 +231,25 @@ class Applier : public Prefixed {
   const std::vector<std::string>& known() const { return known_; }
 
  private:
+  // The document's node for the full key k, which counts as declared from now on; undefined when
+  // the document does not set it.
+  YAML::Node declare(const std::string& k) {
+    known_.push_back(k);
+    return find(root_, k);
+  }
+
+  // n as a T; false, leaving value as it was, when n is no scalar or does not convert.
+  template <class T>
+  static bool scalar_as(const YAML::Node& n, T& value) {
+    if (!n.IsScalar()) return false;
+    try {
+      value = n.as<T>();
+    } catch (const YAML::Exception&) {
+      return false;
+    }
+    return true;
+  }
+
   YAML::Node root_;
   std::string source_;
   std::vector<std::string> known_;
