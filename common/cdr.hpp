@@ -1,5 +1,6 @@
 #pragma once
 // Topic samples to and from the CDR bytes Fast DDS puts on the wire (recording and replay).
+// Bytes only: it creates no participant and touches no topic.
 
 #include "common/messages.hpp"
 

@@ -3,6 +3,7 @@
 // a bad one), logging, signals, the DDS node, the executor and Health. A component supplies its
 // params struct and a factory that wires topics to its algorithm, as its entry point
 // (components/entries.hpp), which runs as a process of its own or on a thread of a host:
+// Only an entry point uses it: an algorithm library never includes it.
 //
 //   int attitude_main(int argc, char** argv, Hosted* hosted) {
 //     return component_main<AttitudeNode, AttitudeNodeParams>(argc, argv, hosted, "attitude",

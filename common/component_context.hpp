@@ -1,4 +1,6 @@
 #pragma once
+// The handles a component's node is built from (common/component.hpp makes them). A plain
+// bundle of references: it owns nothing and starts nothing.
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"
 #include "common/health.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // The DDS side of a process: one DomainParticipant, typed publishers and subscribers created by
 // topic name and QoS profile name (profiles from deploy/dds/swiftlet_qos.xml).
+// Nodes and tools only: an algorithm library must not include it (its CMake target has no DDS).
 
 #include "common/drop_counter.hpp"
 #include "common/messages.hpp"

@@ -1,4 +1,6 @@
 #pragma once
+// The UDP ports a DDS domain uses and whether they collide with the kernel's ephemeral range.
+// Arithmetic and /proc only: no DDS, no sockets.
 
 #include <optional>
 #include <string>

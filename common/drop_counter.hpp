@@ -1,4 +1,6 @@
 #pragma once
+// The count of dropped input, by topic and reason, that Health reports. Counts only: it never
+// logs and never decides what is dropped.
 #include <cstdint>
 #include <map>
 #include <mutex>

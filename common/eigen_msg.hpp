@@ -1,6 +1,7 @@
 #pragma once
 // Conversions between Eigen and the fixed-size arrays of the IDL types. Quaternions are stored
 // on the wire as (w, x, y, z), Hamilton.
+// Copies only: no DDS calls, and no change of frame or unit.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,4 +1,6 @@
 #pragma once
+// The Health each process publishes. It reports what the component and the executor tell it;
+// it decides no state of its own and never stops the process.
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"
 

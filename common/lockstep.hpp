@@ -5,6 +5,7 @@
 // waits until its readers have received those counts, releases exactly those samples to the
 // component, runs the loops due at t, publishes, and answers StepDone with its own counts.
 // Components see the same samples in the same order every run: the run is deterministic.
+// Component code never sees it: the executor (common/executor.hpp) and the launcher do.
 
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"

@@ -1,4 +1,5 @@
 #pragma once
+// The logger of a process (spdlog), to stderr and a file. No DDS; the only place sinks are made.
 #include <spdlog/spdlog.h>
 
 #include <memory>

@@ -1,4 +1,6 @@
 #pragma once
+// A loop's achieved rate and jitter, from the times its body started. Standard library only: no
+// clock of its own (the executor passes the times), no DDS.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

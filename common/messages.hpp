@@ -1,6 +1,7 @@
 #pragma once
 // The generated topic types, and the map from a type to its Fast DDS type support. The topics
 // themselves are in common/topics.hpp.
+// Nodes and tools only: an algorithm library must not include it; the nodes convert.
 
 #include "AttitudeSetpointPubSubTypes.h"
 #include "ClockPubSubTypes.h"

@@ -4,6 +4,7 @@
 // message) and then handed to the component's `std::string set_params(const P&)`, which applies
 // it or says why it cannot ("" when applied). A component without set_params refuses every set.
 // Requests are handled on the executor, between loop runs, so no loop sees a half-applied change.
+// It changes no value itself: the component's set_params decides.
 
 #include "common/component_context.hpp"
 #include "common/params.hpp"

@@ -2,6 +2,7 @@
 // Parameters: one struct per component with defaults in code, loaded from YAML, overridden by
 // `key=value` strings, validated at start-up with messages that name the source, key, value and
 // what is allowed.
+// No DDS: common/param_service.hpp puts these same checks on the wire.
 //
 // A params struct declares its keys once, in a member template:
 //

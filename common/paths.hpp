@@ -1,4 +1,6 @@
 #pragma once
+// Where the deploy/ files are and how a parameter's relative file name is resolved. Paths only:
+// it reads no file.
 #include <string>
 
 namespace swiftlet {

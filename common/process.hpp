@@ -1,4 +1,6 @@
 #pragma once
+// Child processes of the launcher and the tools (start, poll, terminate). POSIX only: no DDS, and
+// no decision about what a child's end means.
 #include <sys/types.h>
 
 #include <chrono>

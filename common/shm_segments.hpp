@@ -1,4 +1,6 @@
 #pragma once
+// Clean-up and space checks of Fast DDS's data-sharing files in /dev/shm. Files only: it opens no
+// DDS participant, and removes only the segments of the participant it is given.
 
 #include <sys/types.h>
 

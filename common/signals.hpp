@@ -1,4 +1,6 @@
 #pragma once
+// SIGINT and SIGTERM as a callback on a thread of their own, the one place a process handles
+// them: no other code installs a signal handler.
 #include <functional>
 #include <thread>
 

@@ -1,4 +1,6 @@
 #pragma once
+// The clocks and ns/s conversions. Component code must not call these clocks: the executor
+// (common/executor.hpp) gives it the time.
 #include <cstdint>
 #include <ctime>
 
