@@ -1,5 +1,6 @@
 #pragma once
 // IMU model: rate gyro and accelerometer at the centre of mass, constant bias plus white noise.
+// No DDS: Eigen and the standard library only; components/plant/ does the topics.
 
 #include "sim/plant.hpp"
 

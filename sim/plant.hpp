@@ -1,5 +1,6 @@
 #pragma once
 // 6-DOF quadcopter plant: rigid body, four first-order rotors, linear drag, gravity, flat ground.
+// No DDS: Eigen and the standard library only; components/plant/ does the topics.
 
 #include "sim/vehicle_params.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
 // Attitude error to body-rate setpoint with yaw at lower priority, tilt limiting, and the
 // level/hover failsafe setpoint.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

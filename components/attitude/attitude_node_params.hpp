@@ -1,4 +1,6 @@
 #pragma once
+// The attitude process's parameter file (components/attitude/attitude_node.cpp): the INDI
+// controller's keys and how the node feeds it. Declarations only, no DDS.
 #include "common/loop_params.hpp"
 #include "components/attitude/failsafe.hpp"
 #include "components/attitude/indi_params.hpp"

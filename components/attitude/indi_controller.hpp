@@ -1,6 +1,7 @@
 #pragma once
 // INDI attitude controller after Smeur, Chu, de Croon, "Adaptive Incremental Nonlinear Dynamic
 // Inversion for Attitude Control of Micro Air Vehicles", JGCD 39(3), 2016 (non-adaptive form).
+// No DDS: Eigen and the standard library only; the node does the topics.
 //
 // The actuator state u is the rotor speed vector (rad/s), estimated from the commands through
 // a first-order model. Angular acceleration is modelled around the current state as

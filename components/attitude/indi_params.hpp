@@ -3,6 +3,7 @@
 // control effectiveness G1/G2 linearised at hover, rate limits, actuator time constant) are not
 // keys: with_vehicle() takes them from the vehicle description (vehicle/vehicle.hpp), and they
 // are NaN until then. The keys are the gains, the filter and the operating limits.
+// Declarations only, no DDS: common/params.hpp loads and checks them.
 
 #include "vehicle/vehicle.hpp"
 

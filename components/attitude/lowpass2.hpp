@@ -3,6 +3,7 @@
 // exactly (zero-order hold) for each sample's own dt, giving the filtered value and its
 // derivative from the same state: INDI needs the derivative of the filtered gyro and the
 // filtered actuator state delayed identically.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <Eigen/Core>
 

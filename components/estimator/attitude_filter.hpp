@@ -1,6 +1,7 @@
 #pragma once
 // Attitude: gyro integration, roll and pitch corrected toward the accelerometer (a Mahony-type
 // complementary filter with a gyro-bias integrator), heading corrected from mocap.
+// No DDS: Eigen and the standard library only; the node does the topics.
 //
 // The accelerometer measures f = a - g, not gravity. Compared with gravity alone (a = 0) it
 // tilts the estimate during every acceleration. The reference here is f_W = a_ref_W - g e_z with

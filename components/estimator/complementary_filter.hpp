@@ -1,6 +1,7 @@
 #pragma once
 // Position and velocity by the thesis's complementary filter (Part I, section VI-A, eq. 4),
 // attitude by AttitudeFilter.
+// No DDS: Eigen and the standard library only; the node does the topics.
 //
 // Model, eq. 4a, read as the hover-thrust model of eq. 1: the thrust along -z_B is assumed to
 // hold the vehicle's weight, T/m = g / cos(tilt), so

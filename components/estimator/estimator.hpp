@@ -2,6 +2,7 @@
 // The estimator interface. StateEstimator gates inputs and owns one of these, chosen by
 // EstimatorParams::type, so that another filter (a Kalman filter with latency compensation, say)
 // can replace the complementary one by configuration.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/estimator/estimator_params.hpp"
 #include "components/estimator/estimator_types.hpp"

@@ -1,4 +1,6 @@
 #pragma once
+// The estimator process's parameter file (components/estimator/estimator_node.cpp): the
+// estimator's keys and how the node feeds it. Declarations only, no DDS.
 #include "common/loop_params.hpp"
 #include "components/estimator/estimator_params.hpp"
 #include "vehicle/vehicle.hpp"

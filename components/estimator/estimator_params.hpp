@@ -4,6 +4,7 @@
 // 120 Hz and 10 Hz mocap, also with a 0.02 rad/s gyro bias: an alpha is a weight per mocap
 // sample, so the same alpha is a faster filter at 120 Hz than at 10 Hz; 0.8 / 0.85 keep 10 Hz
 // near 2 cm while 120 Hz noise (1 mm, differentiated: 0.17 m/s per sample) is still averaged.
+// Declarations only, no DDS: common/params.hpp loads and checks them.
 
 #include <cstdint>
 #include <string>

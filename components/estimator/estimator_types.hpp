@@ -1,5 +1,6 @@
 #pragma once
 // Inputs and outputs of the state estimator, and why an input was turned away.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,5 +1,6 @@
 #pragma once
 // Rejection of mocap samples before they reach a filter.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/estimator/estimator_params.hpp"
 #include "components/estimator/estimator_types.hpp"

@@ -2,6 +2,7 @@
 // Whether the position estimate is trustworthy: lost after outage_s without an accepted mocap
 // sample, regained after recovery_samples consecutive accepted samples (each within outage_s of
 // the one before, no rejected sample between them).
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/estimator/estimator_params.hpp"
 

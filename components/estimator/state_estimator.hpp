@@ -1,6 +1,7 @@
 #pragma once
 // The estimator as the node and the tests use it: IMU dt from stamps (clamped), mocap samples
 // gated before they reach the filter and counted by reason, and the trust flag.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/estimator/estimator.hpp"
 #include "components/estimator/mocap_gate.hpp"

@@ -2,6 +2,7 @@
 // Altitude hold: PID on the NED altitude with the feedforward W / (cos(theta) cos(phi)) of the
 // thesis (Part I section IV-A), so that the prediction's perfect-altitude assumption holds while
 // the vehicle tilts. Also the thrust-limited tilt envelope both controllers command within.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <algorithm>
 #include <cmath>

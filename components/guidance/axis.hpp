@@ -1,6 +1,7 @@
 #pragma once
 // The critical axis: the leg-frame axis with the larger position error (thesis Part I section III),
 // with hysteresis so that it does not chatter while the two errors are close.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <cmath>
 #include <optional>

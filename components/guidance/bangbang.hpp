@@ -1,6 +1,7 @@
 #pragma once
 // The bang-bang MPC of the thesis (Part I section III, Part III 4.2): a bang-bang manoeuvre on
 // the critical axis, a minimum-effort constant angle on the other, re-solved every update.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <optional>
 

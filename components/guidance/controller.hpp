@@ -1,6 +1,7 @@
 #pragma once
 // The controller variants behind one interface, so that the node and the tests can swap them:
 // "bangbang", "bangbang-comp" (with transition compensation) and "pid".
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <memory>
 #include <string_view>

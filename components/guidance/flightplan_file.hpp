@@ -1,4 +1,6 @@
 #pragma once
+// A flightplan YAML file as a Flightplan (components/guidance/mission.hpp). Reading and checking
+// only: no DDS, and the rules of flying it stay in mission.hpp.
 #include "components/guidance/mission.hpp"
 
 #include <string>

@@ -1,4 +1,6 @@
 #pragma once
+// The guidance process's parameter file (components/guidance/guidance_node.cpp): the
+// controllers' and the supervisor's keys and how the node feeds them. Declarations only, no DDS.
 #include "common/loop_params.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/params.hpp"

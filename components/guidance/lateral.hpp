@@ -2,6 +2,7 @@
 // The non-critical axis (thesis Part I section III-B b): one constant angle that zeroes the
 // lateral error at the critical axis' predicted arrival time. Equation (2a) is linear in the
 // acceleration, so tan(angle) has an exact closed form; the bisection is the thesis's baseline.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <string>
 #include <string_view>

@@ -2,6 +2,7 @@
 // guidance::Mode on the wire (msg::GuidanceMode) and back: the node publishes it, tools that
 // read recordings take it back. The wire has IDLE and LAND besides, which the library's modes
 // have no counterpart for: they come back as Hold.
+// For the node and the tools: the guidance library itself never includes it (no DDS types).
 
 #include "common/messages.hpp"
 #include "components/guidance/types.hpp"

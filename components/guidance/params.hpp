@@ -2,6 +2,7 @@
 // Parameters of the guidance component. The vehicle comes from the vehicle description
 // (vehicle/vehicle.hpp); the defaults here are the original onboard settings (0.5 m PID handover radius, 10 m/s PID speed limit). Every struct
 // declares its keys once in visit(); common/params.hpp loads and validates them from YAML.
+// Declarations only, no DDS: common/params.hpp loads and checks them.
 
 #include "vehicle/vehicle.hpp"
 

@@ -2,6 +2,7 @@
 // The PID baseline of the thesis (Part I section VI-A): position -> velocity (limited) ->
 // acceleration -> attitude, one set of gains for every manoeuvre, the same tilt limits as
 // bang-bang. It also holds rest targets after bang-bang hands over.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/guidance/altitude.hpp"
 #include "components/guidance/leg.hpp"

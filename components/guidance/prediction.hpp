@@ -6,6 +6,7 @@
 //   x(t)  = c1 e^{-k t} + c2 + (a / k) t        (1a)
 //   x'(t) = -k c1 e^{-k t} + a / k              (1b)
 //   c1 = -(x0' - a / k) / k,  c2 = x0 - c1      (Appendix A, t0 = 0)
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include <cmath>
 

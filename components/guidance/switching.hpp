@@ -1,6 +1,7 @@
 #pragma once
 // The critical-axis solvers: the switching time of the bang-bang manoeuvre (thesis Part I
 // section III-B, Algorithm 1) and the braking re-optimization (Part III 4.2.4).
+// No DDS: Eigen and the standard library only; the node does the topics.
 //
 // Everything here is one-dimensional and sign-normalised: the axis points from the vehicle
 // to the target, the target lies at distance D > 0, and the vehicle accelerates with +A until

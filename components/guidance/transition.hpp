@@ -2,6 +2,7 @@
 // Transition compensation (thesis Part I sections V and VI-B): the time, distance and speed lost
 // while the vehicle rotates from the accelerating to the braking attitude, one linear model
 // each for pitch forward, pitch backward and roll.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "components/guidance/params.hpp"
 #include "components/guidance/switching.hpp"

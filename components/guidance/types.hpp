@@ -1,6 +1,7 @@
 #pragma once
 // What the guidance controllers read and write: GuidanceState in, Target in, GuidanceOutput
 // (attitude setpoint, collective thrust and the status the thesis plots) out.
+// No DDS: Eigen and the standard library only; the node does the topics.
 
 #include "common/rotations.hpp"
 

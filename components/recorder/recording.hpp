@@ -1,6 +1,7 @@
 #pragma once
 // The recording of a run: one SQLite file with every sample as its serialized CDR bytes (so a
 // later replay can publish them again), plus run metadata and launcher events.
+// No DDS participant: it reads and writes files only.
 //
 //   topics(name TEXT PRIMARY KEY, type TEXT)
 //   samples(id INTEGER PRIMARY KEY, topic TEXT, seq INTEGER, stamp_ns INTEGER, recv_ns INTEGER, data BLOB,
