@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet compare` verb: options and exit code; the comparison is tools/report/compare.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

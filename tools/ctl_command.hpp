@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet ctl` verb: a request to a running launcher, which applies it; this side starts
+// and stops no process itself.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet demo` verb, real time only. The step sequence and its scoring are
+// tools/attitude_steps.hpp's; the rectangle demo goes through the launcher.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

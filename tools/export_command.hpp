@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet export` verb: options and exit code; the exports are tools/report/csv_export.hpp's
+// and tools/mcap/mcap_export.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

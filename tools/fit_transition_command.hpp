@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet fit-transition` verb: options and files; the fit is tools/transition_fit.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet import` verb: options and exit code; the import is tools/mcap/mcap_import.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet optimal` verb: options, JSON out; the solve is tools/optimal/'s. No DDS.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

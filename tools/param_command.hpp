@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet param` verb: parameters of a running component over param/request and
+// param/reply. It validates nothing itself: the component does (common/param_service.hpp).
 #include "common/messages.hpp"
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet plan` verb: one solve of the guidance library, no DDS and no flight.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

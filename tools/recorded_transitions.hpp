@@ -3,6 +3,7 @@
 // traces measure_transition takes (tools/transition_samples.hpp), so that `fit-transition
 // RUN_DIR` fits a run flown by the launcher (any vehicle, any scenario with bang-bang legs), not
 // only the in-process generator's legs.
+// No DDS participant: it reads and writes files only.
 
 #include <string>
 #include <vector>

@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet report` verb: options and exit code; the report is tools/report/report.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

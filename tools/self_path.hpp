@@ -1,4 +1,6 @@
 #pragma once
+// Where the other swiftlet executables are: beside the running one (Linux, /proc/self/exe). No
+// search of PATH, so a run never picks up another build's programs.
 #include <filesystem>
 #include <string>
 

@@ -2,6 +2,7 @@
 // Guidance flown in the simulation harness (tools/sim_harness.hpp) without an estimator: plant
 // RK4 at 2048 Hz, IMU and INDI at 512 Hz, guidance at 512 Hz on the TRUE state. The guidance
 // closed-loop tests and `swiftlet fit-transition --generate` fly it.
+// No DDS: everything flies in process, on simulated time.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet sweep` verb: options; the plan, the pool, the job files and the table are
+// tools/sweep/'s.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

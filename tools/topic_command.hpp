@@ -1,4 +1,6 @@
 #pragma once
+// The `swiftlet topic` verb: watches topics with readers that never disturb their writers
+// (tools/topic/monitor.hpp); it publishes nothing.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

@@ -3,6 +3,7 @@
 // of pitch forward, pitch backward and roll, dt, dy (dp) and dv as linear functions of the
 // speed at the switch and the total rotation angle, written as YAML in the key layout of
 // guidance.compensation (swiftlet::guidance::TransitionCompensationParams).
+// No DDS: everything flies in process, on simulated time.
 
 #include <string>
 #include <vector>

@@ -3,6 +3,7 @@
 // of a real (here: simulated) flight cost, measured against the instantaneous switch the path
 // prediction assumes; the file format that holds them (RUN_DIR/transitions.csv); and the seeded
 // in-process flights that produce them until recordings arrive.
+// No DDS: everything flies in process, on simulated time.
 //
 // What is measured. The solver (components/guidance/switching.cpp) applies the losses as new
 // initial conditions of the braking segment: with an instantaneous rotation the vehicle brakes

@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet tune-pid` verb: options and files; the tuning is tools/pid_tuning.hpp's. No DDS.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::tools {

@@ -2,6 +2,7 @@
 // A component run on a thread of the launcher (`swiftlet launch --compose`): what ChildProcess
 // is for a component run as a process of its own. Its samples to and from the other hosted
 // components go by Fast DDS's intra-process delivery, on the writer's thread.
+// Node code must not depend on being hosted: only common/component.hpp sees the difference.
 
 #include "common/component.hpp"
 #include "common/process.hpp"

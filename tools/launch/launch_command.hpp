@@ -1,4 +1,5 @@
 #pragma once
+// The `swiftlet launch` verb: options only; the launch is tools/launch/launcher.hpp's.
 #include <CLI/CLI.hpp>
 
 namespace swiftlet::launch {

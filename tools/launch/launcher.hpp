@@ -1,4 +1,6 @@
 #pragma once
+// `swiftlet launch` end to end: the run plan, the run directory, the supervisor and the verdict.
+// It joins tools/launch/run_plan.hpp, run_supervisor.hpp and run_directory.hpp; their work stays there.
 #include "tools/launch/scenario.hpp"
 
 #include <map>

@@ -1,6 +1,7 @@
 #pragma once
 // The launch's event log (flightplan, faults, exits, the end): kept for the recording's events
 // table and shown on stderr as they happen. Thread-safe: the supervisor's watchdog adds to it.
+// It records events and decides nothing about the run.
 
 #include "common/executor.hpp"
 #include "components/recorder/recording.hpp"

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario: which processes to start with which parameters, the flightplan, the mode, when
 // the run ends, the faults to inject and what the run is expected to show.
+// Reading and checking only: it starts nothing (tools/launch/run_plan.hpp plans the run).
 
 #include <optional>
 #include <string>

@@ -2,6 +2,7 @@
 // The IDL files of idl/swiftlet/, embedded at build time (tools/mcap/embed_idl.cmake), and the
 // self-contained schema text of a type: its file with every #include replaced by the included
 // file's text, recursively, each file once.
+// No DDS participant: it reads and writes files only.
 
 #include <optional>
 #include <string>

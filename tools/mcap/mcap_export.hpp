@@ -1,6 +1,7 @@
 #pragma once
 // A run's recording as an MCAP file (`swiftlet export RUN --mcap FILE`, and `record.mcap: true`
 // in a scenario for launch's recording.mcap), for Foxglove and any other MCAP reader.
+// No DDS participant: it reads and writes files only.
 //
 // - One Schema per message type: encoding "omgidl", named by the type's fully scoped name
 //   ("swiftlet::msg::GroundTruth"), holding the text of its IDL file with includes flattened.

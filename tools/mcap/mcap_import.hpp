@@ -2,6 +2,7 @@
 // The other way: an MCAP file as a run directory's recording.sqlite (`swiftlet import FILE
 // --out DIR`), so that report, compare and export work on data recorded elsewhere, or on a file
 // exported earlier (import after export gives back an export byte for byte).
+// No DDS participant: it reads and writes files only.
 //
 // Every channel with message encoding "cdr" whose schema is named after a swiftlet type
 // ("swiftlet::msg::GroundTruth") becomes a topic; each message a sample: its data the message's

@@ -3,6 +3,7 @@
 // from the specification like the writer. Unchunked messages and uncompressed chunks are read
 // (what swiftlet writes, and what many writers write); a compressed chunk is an error that names
 // its compression. Chunk and attachment CRCs are checked where they are set.
+// No DDS participant: it reads and writes files only.
 
 #include <cstdint>
 #include <functional>

@@ -5,6 +5,7 @@
 // Channels, Chunk Indexes, Attachment Indexes, Metadata Indexes, Statistics; grouped by opcode),
 // Summary Offsets, Footer, magic. Every CRC the format has is filled in: each chunk's records, each
 // attachment, the data section and the summary.
+// No DDS participant: it reads and writes files only.
 //
 // Chunks are not compressed (the chunk's compression field is empty): the readers then seek and
 // read straight from the file, with no decompression step. Messages should be added in

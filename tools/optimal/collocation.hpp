@@ -7,6 +7,7 @@
 // Fixed positions, velocities and the level attitude of a rest are variable bounds. Every
 // derivative is exact: jets (tools/optimal/jet.hpp) for the defects and path constraints, by
 // hand for the quadratic and linear rest.
+// No DDS and no flight: the solver, Eigen and the standard library only.
 
 #include <IpTNLP.hpp>
 

@@ -1,6 +1,7 @@
 #pragma once
 // Minimum-time problems made from a flightplan (deploy/flightplans/), and the waypoint speeds a
 // lap's solution suggests for it.
+// No DDS and no flight: the solver, Eigen and the standard library only.
 
 #include <vector>
 

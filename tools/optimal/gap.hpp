@@ -3,6 +3,7 @@
 // every report): each rest-to-rest leg and each lap gains its minimum time under both model
 // levels and the flown time over it. Solves are cached on disk by problem, vehicle and solver
 // settings, so a report re-solves only geometry it has not seen.
+// No DDS participant: it reads and writes files only.
 
 #include <nlohmann/json.hpp>
 

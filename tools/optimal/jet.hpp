@@ -4,6 +4,7 @@
 // Jacobian row and the exact second derivatives IPOPT asks for. The collocation functions are
 // small (at most a few dozen local variables), so the dense O(N^2) Hessian per operation is
 // cheaper than any sparse bookkeeping.
+// No DDS and no flight: the solver, Eigen and the standard library only.
 
 #include <Eigen/Core>
 

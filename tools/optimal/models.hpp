@@ -1,6 +1,7 @@
 #pragma once
 // The two model levels of the time-optimal reference (docs/optimal.md, Model levels), written
 // once for doubles and for jets (tools/optimal/jet.hpp). Both hold the yaw at the leg heading.
+// No DDS and no flight: the solver, Eigen and the standard library only.
 //
 // (a) PointMassModel: the guidance's prediction model (components/guidance/prediction.hpp): a
 //     point mass at constant altitude, attitude changing instantly, thrust W / (cos theta cos phi)

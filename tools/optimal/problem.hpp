@@ -2,6 +2,7 @@
 // A minimum-time problem for `swiftlet optimal` and its solution: the waypoints to pass in order,
 // what is fixed at the ends, the model level, and the sampled optimal trajectory with the
 // solver's verdict. solve() (tools/optimal/solve.cpp) solves it.
+// No DDS and no flight: the solver, Eigen and the standard library only.
 
 #include <Eigen/Core>
 

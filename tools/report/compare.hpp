@@ -1,5 +1,6 @@
 #pragma once
 // Comparison of runs after the thesis's Table III (`swiftlet compare DIR...`).
+// No DDS participant: it reads and writes files only.
 //
 // Rows are grouped by metric, one row per controller (metrics.json "controller"), one column per
 // manoeuvre (metrics.json "scenario"); a cell is the mean over the runs with a value and their

@@ -1,5 +1,6 @@
 #pragma once
 // CSV export of a recording (`swiftlet export DIR --csv OUTDIR`).
+// No DDS participant: it reads and writes files only.
 //
 // One file per recorded topic, named after the topic with '/' replaced by '_' (sim/truth ->
 // sim_truth.csv), a header row, one row per sample in recording order, every field of the IDL

@@ -1,5 +1,6 @@
 #pragma once
 // Small helpers for the self-contained HTML pages of the report and the comparison.
+// No DDS participant: it reads and writes files only.
 
 #include <string>
 

@@ -3,6 +3,7 @@
 // of arrival, overshoot past the target afterwards, velocity error at arrival and closest
 // approach; per lap its time and closest approach to each waypoint; per topic rate, loss (seq
 // gaps) and latency; mocap-to-motor-command latency; handovers between hot-standby writers.
+// No DDS participant: it reads and writes files only.
 
 #include "tools/report/run_data.hpp"
 

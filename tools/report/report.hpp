@@ -1,4 +1,6 @@
 #pragma once
+// After a run: metrics.json with the scenario's expectations, the plots and report.html, from the
+// recording. No DDS: it reads files only.
 #include "tools/launch/scenario.hpp"
 
 #include <nlohmann/json.hpp>

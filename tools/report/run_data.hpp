@@ -1,5 +1,6 @@
 #pragma once
 // The decoded samples of a recording that metrics, plots and exports need.
+// No DDS participant: it reads and writes files only.
 
 #include "common/messages.hpp"
 #include "components/recorder/recording.hpp"

@@ -1,4 +1,6 @@
 #pragma once
+// `sweep --emit`: a sweep's launches as job files for GNU parallel and Slurm. It writes them and
+// runs nothing.
 #include "tools/sweep/sweep_plan.hpp"
 
 #include <string>

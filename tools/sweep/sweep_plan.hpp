@@ -1,4 +1,6 @@
 #pragma once
+// What a sweep runs: every launch's command line and run directory, from the options. It starts
+// nothing and opens no DDS participant, so that tests can inspect it.
 #include <nlohmann/json.hpp>
 
 #include <cstdint>

@@ -1,4 +1,6 @@
 #pragma once
+// `sweep --jobs N`: a plan's launches as child processes, each slot on a DDS domain of its own.
+// It opens no DDS participant itself.
 #include "tools/sweep/sweep_plan.hpp"
 
 #include <string>

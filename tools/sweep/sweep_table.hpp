@@ -1,4 +1,5 @@
 #pragma once
+// A sweep's table and plot, from its run directories. It reads results only and starts nothing.
 #include "tools/sweep/sweep_plan.hpp"
 
 #include <string>

@@ -1,6 +1,7 @@
 #pragma once
 // Names the swiftlet QoS profile an endpoint uses from the QoS that discovery reports, so
 // `swiftlet topic list` can say "sensor" instead of dumping policies.
+// It names a profile and never changes an endpoint's QoS.
 
 #include <fastdds/dds/core/policy/QosPolicies.hpp>
 

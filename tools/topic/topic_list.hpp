@@ -1,5 +1,6 @@
 #pragma once
 // `swiftlet topic list`: every topic on a domain from Fast DDS builtin discovery.
+// It only listens to discovery: no reader or writer of any swiftlet topic.
 
 #include "tools/topic/qos_profile.hpp"
 

@@ -2,6 +2,7 @@
 // The topics swiftlet knows, as rows for the topic tools (from the registry, common/topics.hpp),
 // and a dispatch from a type name to the generated C++ type, so one template serves every topic
 // tool.
+// No participant here: tools/topic/monitor.hpp makes the readers.
 
 #include "common/topics.hpp"
 
