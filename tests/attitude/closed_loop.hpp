@@ -1,6 +1,7 @@
 #pragma once
 // The attitude tests' loop in the simulation harness (tools/sim_harness.hpp): plant (RK4,
 // 2048 Hz) <- INDI (512 Hz) <- noisy IMU, on simulated time; the attitude fed back is the true one.
+// No DDS.
 
 #include "common/rotations.hpp"
 #include "tools/sim_harness.hpp"

@@ -1,5 +1,6 @@
 #pragma once
 // Case count of the seeded randomized suites: SWIFTLET_RANDOM_COUNT, else the default.
+// How many cases, never their seeds: the suites stay deterministic.
 
 #include <cstdlib>
 #include <string>

@@ -1,5 +1,6 @@
 #pragma once
 // Synthetic recordings with a known trajectory, written like the recorder writes them.
+// Files only: no DDS participant and no recorder process.
 
 #include "common/cdr.hpp"
 #include "common/topics.hpp"
