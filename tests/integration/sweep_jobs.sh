@@ -9,11 +9,7 @@
 set -uo pipefail
 cli="$1"; src="$2"; out="$3"; domain="$4"
 rm -rf "$out"; mkdir -p "$out"
-passed=0; failed=0
-check() {  # what, command...
-  local what="$1"; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what"; fi
-}
+source "$(dirname "$0")/checks.sh"
 sweep=("$cli" sweep "$src/deploy/scenarios/forward.yaml" --param guidance.guidance.model.drag_scale=1,2
   --controller bangbang --controller pid --compose --metric "legs[-1].time_of_arrival_s")
 rows() { grep -c -E "$1" "$2" 2>/dev/null || true; }
@@ -71,5 +67,4 @@ check "--collect: names the failed run" grep -q '^sweep: failed: run-2: aborted$
 check "--collect: counts them" grep -q '^sweep: 2 of 4 runs completed, 1 failed, 1 missing$' "$out/collect2.log"
 check "--collect: the failed run's row has none completed" test "$(rows '^(1|2),(bangbang|pid),1,0,' "$emit/sweep.csv")" -eq 2
 
-echo "sweep_jobs: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish sweep_jobs

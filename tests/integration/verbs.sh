@@ -6,11 +6,7 @@
 set -uo pipefail
 cli="$1"; src="$2"; out="$3"; domain="$4"
 rm -rf "$out"; mkdir -p "$out"
-passed=0; failed=0
-check() {  # what, command...
-  local what="$1"; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $what"; fi
-}
+source "$(dirname "$0")/checks.sh"
 
 # sweep: 2 x 2
 "$cli" sweep "$src/deploy/scenarios/forward.yaml" --param guidance.guidance.model.drag_scale=1,2 \
@@ -37,5 +33,4 @@ check "report: metrics.json rebuilt" test -s "$run/metrics.json"
 check "report: report.html rebuilt" test -s "$run/report.html"
 check "report: metrics.json byte-identical to the launch's" cmp "$out/launch-metrics.json" "$run/metrics.json"
 
-echo "verbs: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish verbs
