@@ -4,26 +4,15 @@
 
 #include <benchmark/benchmark.h>
 
-#include "components/guidance/bangbang.hpp"
-#include "components/guidance/pid.hpp"
+#include "bench/guidance_cases.hpp"
 
 namespace {
 
 using namespace swiftlet::guidance;
 
-// A forward-sideways leg of the thesis's Fig. 1 (10 m ahead, 5 m right), mid-flight.
-LegState leg() {
-  LegState l;
-  l.p_BT_L = {10.0, 2.0};
-  l.v_WB_L = {3.0, 0.5};
-  return l;
-}
-
 void run_plan(benchmark::State& state, SolverKind kind, bool compensate) {
-  PlanSettings s;
-  s.vehicle = VehicleParams::of(swiftlet::vehicle::VehicleParams{});
-  if (compensate) s.compensation = TransitionCompensationParams{};
-  LegState l = leg();
+  const PlanSettings s = bench::plan_settings(compensate);
+  LegState l = bench::forward_sideways_leg();
   int evals = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(l);
@@ -39,19 +28,23 @@ void BM_FullSolveBisectionBaseline(benchmark::State& st) { run_plan(st, SolverKi
 void BM_FullSolveCompensated(benchmark::State& st) { run_plan(st, SolverKind::ClosedForm, true); }
 void BM_FullSolveCompensatedBisection(benchmark::State& st) { run_plan(st, SolverKind::Bisection, true); }
 
-void BM_PidUpdate(benchmark::State& state) {
-  PidController c(PidParams{}, AltitudeParams{}, VehicleParams::of(swiftlet::vehicle::VehicleParams{}));
-  GuidanceState s;
-  s.v_WB_W = {2.0, 0.1, 0.0};
-  Target t;
-  t.p_WT = {4.0, 1.0, -1.0};
+// One update per iteration, 1/512 s of controller time apart; with count_evaluations the
+// counter "evaluations" of the last one.
+template <class Controller>
+void run_updates(benchmark::State& state, Controller& c, GuidanceState s, const Target& t, bool count_evaluations) {
   double time = 0.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(s);
     const GuidanceOutput o = c.update(s, t, time);
     time += 1.0 / 512.0;
     benchmark::DoNotOptimize(o);
+    if (count_evaluations) state.counters["evaluations"] = o.status.evaluations;
   }
+}
+
+void BM_PidUpdate(benchmark::State& state) {
+  bench::PidCase pid;
+  run_updates(state, pid.controller, pid.state, pid.target, false);
 }
 
 void BM_BangBangControllerUpdate(benchmark::State& state) {
@@ -62,14 +55,7 @@ void BM_BangBangControllerUpdate(benchmark::State& state) {
   s.v_WB_W = {3.0, 0.5, 0.0};
   Target t;
   t.p_WT = {10.0, 2.0, 0.0};
-  double time = 0.0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(s);
-    const GuidanceOutput o = c.update(s, t, time);
-    time += 1.0 / 512.0;
-    benchmark::DoNotOptimize(o);
-    state.counters["evaluations"] = o.status.evaluations;
-  }
+  run_updates(state, c, s, t, true);
 }
 
 }  // namespace

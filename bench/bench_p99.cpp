@@ -8,8 +8,7 @@
 
 #include "components/attitude/indi_controller.hpp"
 #include "components/estimator/state_estimator.hpp"
-#include "components/guidance/bangbang.hpp"
-#include "components/guidance/pid.hpp"
+#include "bench/guidance_cases.hpp"
 #include "sim/plant.hpp"
 
 #include <benchmark/benchmark.h>
@@ -56,11 +55,8 @@ int main(int argc, char** argv) {
 
   {
     using namespace swiftlet::guidance;
-    LegState l;
-    l.p_BT_L = {10.0, 2.0};
-    l.v_WB_L = {3.0, 0.5};
-    PlanSettings s;
-    s.vehicle = VehicleParams::of(swiftlet::vehicle::VehicleParams{});
+    LegState l = bench::forward_sideways_leg();
+    const PlanSettings s = bench::plan_settings(false);
     for (auto [name, kind] : {std::pair{"FullSolveClosedForm", SolverKind::ClosedForm},
                               std::pair{"FullSolveBisectionBaseline", SolverKind::Bisection}}) {
       out[name] = time_calls(n, [&, kind = kind] {
@@ -69,15 +65,11 @@ int main(int argc, char** argv) {
         benchmark::DoNotOptimize(p);
       });
     }
-    PidController c(PidParams{}, AltitudeParams{}, VehicleParams::of(swiftlet::vehicle::VehicleParams{}));
-    GuidanceState st;
-    st.v_WB_W = {2.0, 0.1, 0.0};
-    Target t;
-    t.p_WT = {4.0, 1.0, -1.0};
+    bench::PidCase pid;
     double time = 0.0;
     out["PidUpdate"] = time_calls(n, [&] {
-      benchmark::DoNotOptimize(st);
-      const GuidanceOutput o = c.update(st, t, time);
+      benchmark::DoNotOptimize(pid.state);
+      const GuidanceOutput o = pid.controller.update(pid.state, pid.target, time);
       time += 1.0 / 512.0;
       benchmark::DoNotOptimize(o);
     });
