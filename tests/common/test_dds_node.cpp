@@ -2,6 +2,7 @@
 // ctest can run them in parallel.
 #include "common/dds_node.hpp"
 #include "common/time.hpp"
+#include "tests/common/wait_for.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,15 +15,7 @@ namespace {
 using namespace swiftlet;
 using namespace std::chrono_literals;
 
-template <class Pred>
-bool wait_for(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return pred();
-}
+using swiftlet::test::wait_for;
 
 TEST(DdsNode, PublishesAndReceivesWithSequenceNumbers) {
   Node a(NodeOptions{"a", 21, ""});

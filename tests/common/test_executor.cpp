@@ -1,6 +1,7 @@
 // RealTimeExecutor's triggered loops (Executor::add_triggered). Behavioural: every wait has a
 // generous bound and nothing asserts how fast a loop ran, only what ran and how often at most.
 #include "common/executor.hpp"
+#include "tests/common/wait_for.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,12 +21,7 @@ using swiftlet::RealTimeExecutor;
 // Polls pred every ms for up to `limit` (wall time); true once it holds.
 template <class P>
 bool eventually(P pred, std::chrono::milliseconds limit = 5000ms) {
-  const auto end = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(1ms);
-  }
-  return pred();
+  return swiftlet::test::wait_for(pred, limit, 1ms);
 }
 
 // Spins an executor on its own thread; stops and joins on destruction.

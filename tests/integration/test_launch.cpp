@@ -5,6 +5,7 @@
 #include "common/dds_node.hpp"
 #include "common/process.hpp"
 #include "common/shm_segments.hpp"
+#include "tests/common/wait_for.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -70,14 +71,10 @@ pid_t find_component(int domain, const std::string& executable) {
   return -1;
 }
 
+// Every 20 ms: what these tests wait for are whole launches.
 template <class Pred>
 bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return pred();
+  return swiftlet::test::wait_for(pred, timeout, 20ms);
 }
 
 std::string read_file(const fs::path& p) {

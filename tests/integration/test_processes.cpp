@@ -3,6 +3,7 @@
 #include "common/dds_node.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/process.hpp"
+#include "tests/common/wait_for.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,12 +40,7 @@ std::string read_file(const std::string& path) {
 
 template <class Pred>
 bool wait_for(Pred pred, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return pred();
+  return swiftlet::test::wait_for(pred, timeout, 5ms);
 }
 
 struct Finished {
