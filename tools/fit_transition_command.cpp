@@ -18,6 +18,7 @@
 #include "tools/recorded_transitions.hpp"
 #include "tools/transition_fit.hpp"
 #include "tools/transition_samples.hpp"
+#include "tools/write_or_print.hpp"
 
 namespace swiftlet::tools {
 namespace {
@@ -164,14 +165,7 @@ int run(const FitOptions& o) {
                command_line(o) + "\n" + table);
   std::string output = o.output;
   if (o.store) output = vehicle::transition_fit_path(resolve_deploy_path(o.vehicle));
-  if (output.empty()) {
-    std::cout << yaml;
-  } else {
-    std::ofstream out(output, std::ios::binary);
-    out << yaml;
-    if (!out) throw std::runtime_error(output + ": cannot write");
-    std::cerr << "fit-transition: wrote " << output << "\n";
-  }
+  write_or_print(yaml, output, "fit-transition");
   return 0;
 }
 
