@@ -2,6 +2,7 @@
 // Every component's entry point, named once. Each is the main() of its own executable
 // (components/main.cpp) and what `swiftlet launch --compose` runs on a thread of the launcher
 // (hosted not null). A node defines its `<name>_main` with component_main (common/component.hpp).
+// Declarations only: each component's code stays in its own folder.
 
 #include <string>
 #include <utility>
