@@ -45,19 +45,25 @@ std::optional<TransitionModel> transition_model_from(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+// The index of the first tick that brakes after one that accelerated; 0 when there is none.
+std::size_t first_switch(const std::vector<FlightSample>& trace) {
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    if (braking(trace[i].command.status.mode) && trace[i - 1].command.status.mode == g::Mode::Accelerate) return i;
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::optional<TransitionSample> measure_transition(const std::vector<FlightSample>& trace,
                                                    const g::VehicleParams& vehicle, std::string* why) {
   auto reject = [&](std::string reason) -> std::optional<TransitionSample> {
     if (why) *why = std::move(reason);
     return std::nullopt;
   };
-  std::size_t is = 0;
-  for (std::size_t i = 1; i < trace.size(); ++i) {
-    if (braking(trace[i].command.status.mode) && trace[i - 1].command.status.mode == g::Mode::Accelerate) {
-      is = i;
-      break;
-    }
-  }
+  const std::size_t is = first_switch(trace);
   if (is == 0) return reject("no accelerate -> brake switch");
 
   const g::GuidanceOutput& accel_cmd = trace[is - 1].command;
@@ -238,6 +244,32 @@ bool parse_number(const std::string& s, double& x) {
   return r.ec == std::errc() && r.ptr == e && std::isfinite(x);
 }
 
+constexpr std::size_t kColumns = std::size(kTransitionColumns);
+
+// Where each column of kTransitionColumns is among the header's fields; false, with a problem
+// for each column the header lacks or repeats, when not every one is there once.
+bool read_header(const std::vector<Field>& fields, int line_no, std::size_t (&index)[kColumns], TransitionCsv& out) {
+  bool ok = true;
+  for (std::size_t c = 0; c < kColumns; ++c) {
+    int found = 0;
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      if (fields[f].text == kTransitionColumns[c]) {
+        index[c] = f;
+        ++found;
+      }
+    }
+    if (found != 1) {
+      std::string need;
+      for (const char* n : kTransitionColumns) need += std::string(need.empty() ? "" : ",") + n;
+      out.problems.push_back({line_no, 0,
+                              std::string("header ") + (found == 0 ? "lacks" : "repeats") + " column '" +
+                                  kTransitionColumns[c] + "' (the header must name " + need + ")"});
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 }  // namespace
 
 TransitionCsv parse_transition_csv(const std::string& text) {
@@ -245,7 +277,6 @@ TransitionCsv parse_transition_csv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
-  constexpr std::size_t kColumns = std::size(kTransitionColumns);
   std::size_t index[kColumns] = {};
   std::size_t header_fields = 0;
   while (std::getline(in, line)) {
@@ -257,25 +288,7 @@ TransitionCsv parse_transition_csv(const std::string& text) {
     if (!out.header_ok) {
       // The first other line is the header; without it nothing can be read.
       header_fields = fields.size();
-      bool ok = true;
-      for (std::size_t c = 0; c < kColumns; ++c) {
-        int found = 0;
-        for (std::size_t f = 0; f < fields.size(); ++f) {
-          if (fields[f].text == kTransitionColumns[c]) {
-            index[c] = f;
-            ++found;
-          }
-        }
-        if (found != 1) {
-          std::string need;
-          for (const char* n : kTransitionColumns) need += std::string(need.empty() ? "" : ",") + n;
-          out.problems.push_back({line_no, 0,
-                                  std::string("header ") + (found == 0 ? "lacks" : "repeats") + " column '" +
-                                      kTransitionColumns[c] + "' (the header must name " + need + ")"});
-          ok = false;
-        }
-      }
-      if (!ok) return out;
+      if (!read_header(fields, line_no, index, out)) return out;
       out.header_ok = true;
       continue;
     }
