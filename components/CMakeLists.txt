@@ -1,6 +1,7 @@
 add_subdirectory(plant)
 add_subdirectory(attitude)
 add_subdirectory(guidance)
+add_subdirectory(natnet)
 add_subdirectory(mocap)
 add_subdirectory(estimator)
 add_subdirectory(recorder)

@@ -1,8 +1,7 @@
 # Optitrack-like mocap source as a library: Eigen and the standard library only.
 add_library(swiftlet_mocap STATIC
-  optitrack_frame.cpp
   mocap_params.cpp
   mocap_source.cpp)
-target_link_libraries(swiftlet_mocap PUBLIC Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
+target_link_libraries(swiftlet_mocap PUBLIC Eigen3::Eigen swiftlet_natnet swiftlet_root_include PRIVATE swiftlet_warnings)
 
 swiftlet_component(mocap TARGET swiftlet_mocap_node SOURCES mocap_node.cpp LIBS swiftlet_mocap)

@@ -1,12 +1,15 @@
 #include "components/mocap/mocap_source.hpp"
 
-#include "components/mocap/optitrack_frame.hpp"
+#include "components/natnet/optitrack_frame.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace swiftlet::mocap {
+
+using natnet::ned_to_optitrack;
+using natnet::optitrack_to_ned;
 
 const char* to_string(LossReason r) {
   switch (r) {

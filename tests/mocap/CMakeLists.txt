@@ -1,3 +1,3 @@
 swiftlet_gtest(test_mocap
-  SOURCES test_optitrack_frame.cpp test_mocap_source.cpp
+  SOURCES test_mocap_source.cpp
   LIBS swiftlet_mocap swiftlet_params)

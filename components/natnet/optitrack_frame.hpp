@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace swiftlet::mocap {
+namespace swiftlet::natnet {
 
 /// R_WO: rotates Optitrack world coordinates into NED (also R_BR, rigid-body axes into FRD).
 Eigen::Matrix3d R_ned_from_optitrack();
@@ -28,4 +28,4 @@ Eigen::Quaterniond optitrack_to_ned(const Eigen::Quaterniond& q_OR);
 /// q_WB (FRD body -> NED world) to q_OR (rigid body -> Optitrack world).
 Eigen::Quaterniond ned_to_optitrack(const Eigen::Quaterniond& q_WB);
 
-}  // namespace swiftlet::mocap
+}  // namespace swiftlet::natnet

@@ -1,6 +1,6 @@
-#include "components/mocap/optitrack_frame.hpp"
+#include "components/natnet/optitrack_frame.hpp"
 
-namespace swiftlet::mocap {
+namespace swiftlet::natnet {
 
 namespace {
 const Eigen::Quaterniond& q_ned_from_optitrack() {
@@ -32,4 +32,4 @@ Eigen::Quaterniond ned_to_optitrack(const Eigen::Quaterniond& q_WB) {
   return (q_WO.conjugate() * q_WB * q_WO).normalized();
 }
 
-}  // namespace swiftlet::mocap
+}  // namespace swiftlet::natnet

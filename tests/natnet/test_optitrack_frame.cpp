@@ -1,13 +1,13 @@
 // The Y-up Optitrack axes and their conversion to NED.
 
-#include "components/mocap/optitrack_frame.hpp"
+#include "components/natnet/optitrack_frame.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-namespace swiftlet::mocap {
+namespace swiftlet::natnet {
 namespace {
 
 constexpr double kTol = 1e-12;
@@ -63,4 +63,4 @@ TEST(OptitrackFrame, KnownRotationRollRightIsAboutOptitrackNorth) {
 }
 
 }  // namespace
-}  // namespace swiftlet::mocap
+}  // namespace swiftlet::natnet
