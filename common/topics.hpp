@@ -32,7 +32,8 @@ namespace topics {
 inline constexpr Topic<msg::GroundTruth> kTruth{"sim/truth", "sensor", "sensor", "plant",
                                                 "mocap, recorder, launcher, attitude (attitude_source: truth)"};
 inline constexpr Topic<msg::ImuSample> kImu{"sensors/imu", "sensor", "sensor", "plant", "estimator, attitude, recorder"};
-inline constexpr Topic<msg::MocapPose> kMocapPose{"mocap/pose", "sensor", "sensor", "mocap", "estimator, recorder"};
+inline constexpr Topic<msg::MocapPose> kMocapPose{"mocap/pose", "sensor", "sensor", "mocap (output: dds) or natnet",
+                                                "estimator, recorder"};
 inline constexpr Topic<msg::StateEstimate> kState{"estimator/state", "estimate", "estimate",
                                                   "estimator (and a standby)", "guidance, attitude, recorder"};
 inline constexpr Topic<msg::AttitudeSetpoint> kAttitudeSetpoint{

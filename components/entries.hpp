@@ -13,7 +13,7 @@ struct Hosted;
 using ComponentEntry = int (*)(int argc, char** argv, Hosted* hosted);
 
 /// X(name) for every component; the executable is swiftlet_<name>, the entry point <name>_main.
-#define SWIFTLET_COMPONENTS(X) X(plant) X(mocap) X(estimator) X(guidance) X(attitude) X(recorder)
+#define SWIFTLET_COMPONENTS(X) X(plant) X(mocap) X(natnet) X(estimator) X(guidance) X(attitude) X(recorder)
 
 #define SWIFTLET_DECLARE_ENTRY(name) int name##_main(int argc, char** argv, Hosted* hosted);
 SWIFTLET_COMPONENTS(SWIFTLET_DECLARE_ENTRY)

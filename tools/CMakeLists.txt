@@ -25,7 +25,7 @@ add_library(swiftlet_launch STATIC
   launch/hosted_component.cpp
   launch/launch_command.cpp)
 target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
-  swiftlet_plant_entry swiftlet_mocap_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
+  swiftlet_plant_entry swiftlet_mocap_entry swiftlet_natnet_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
 # Sweeps: the plan of launches, running them side by side, jobs for other engines, the table.

@@ -26,23 +26,23 @@ const char* to_string(ParseResult r) {
     case ParseResult::Truncated:
       return "truncated";
     case ParseResult::LengthMismatch:
-      return "length_mismatch";
+      return "length-mismatch";
     case ParseResult::WrongMessageId:
-      return "wrong_message_id";
+      return "wrong-message-id";
     case ParseResult::ByteCountOverrun:
-      return "byte_count_overrun";
+      return "byte-count-overrun";
     case ParseResult::ByteCountMismatch:
-      return "byte_count_mismatch";
+      return "byte-count-mismatch";
     case ParseResult::BadCount:
-      return "bad_count";
+      return "bad-count";
     case ParseResult::BadString:
-      return "bad_string";
+      return "bad-string";
     case ParseResult::UnknownVersion:
-      return "unknown_version";
+      return "unknown-version";
     case ParseResult::NonFinite:
-      return "non_finite";
+      return "non-finite";
     case ParseResult::TrailingBytes:
-      return "trailing_bytes";
+      return "trailing-bytes";
   }
   return "unknown";
 }

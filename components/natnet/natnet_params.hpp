@@ -26,7 +26,7 @@ struct NatNetParams {
   std::uint32_t command_port = kDefaultCommandPort;  // -, Motive's command port (connect, keep-alive)
   std::uint32_t data_port = kDefaultDataPort;        // -, the port frames come to
   std::uint32_t rigid_body_id = 1;                 // -, Motive's Streaming ID of the vehicle
-  std::string version = "from_server";             // NatNet version of the frames, or "from_server"
+  std::string version = "from-server";             // NatNet version of the frames, or "from-server"
   double connect_retry_s = 1.0;                    // s, connect resent until the server answers
   double keep_alive_s = 1.0;                       // s, unicast keep-alive period
 
@@ -41,8 +41,8 @@ struct NatNetParams {
     v.number("data_port", data_port, std::uint32_t{1}, std::uint32_t{65535}, "-, UDP port the frames come to");
     v.number("rigid_body_id", rigid_body_id, std::uint32_t{0}, std::uint32_t{1} << 30,
              "-, Streaming ID of the vehicle's rigid body in Motive");
-    v.choice("version", version, {"from_server", "3.0", "3.1", "4.0", "4.1"},
-             "NatNet version of the frames; from_server: ask the server (connect handshake)");
+    v.choice("version", version, {"from-server", "3.0", "3.1", "4.0", "4.1"},
+             "NatNet version of the frames; from-server: ask the server (connect handshake)");
     v.number("connect_retry_s", connect_retry_s, 0.05, 60.0, "s, period of connect requests until the server answers");
     v.number("keep_alive_s", keep_alive_s, 0.05, 60.0, "s, period of keep-alive messages in unicast");
   }

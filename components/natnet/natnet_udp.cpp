@@ -5,6 +5,7 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <sys/uio.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -53,6 +54,10 @@ UdpSocket::UdpSocket(const Endpoint& local, bool reuse) {
       fail("SO_REUSEADDR");
     }
   }
+  // The kernel's count of datagrams lost to a full buffer comes with each receive; without
+  // it (an old kernel) a flood is still survived, only not counted.
+  const int on = 1;
+  (void)::setsockopt(fd_, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on);
   const sockaddr_in a = to_sockaddr(local);
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
     const std::string where = "bind " + to_string(local);
@@ -97,11 +102,22 @@ bool UdpSocket::receive(std::vector<std::uint8_t>& buf, Endpoint& from) {
   // The largest UDP payload: a datagram is never cut short by the buffer.
   buf.resize(65536);
   sockaddr_in a{};
-  socklen_t len = sizeof a;
-  const ssize_t n = ::recvfrom(fd_, buf.data(), buf.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&a), &len);
+  iovec iov{buf.data(), buf.size()};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(std::uint32_t))];
+  msghdr m{};
+  m.msg_name = &a;
+  m.msg_namelen = sizeof a;
+  m.msg_iov = &iov;
+  m.msg_iovlen = 1;
+  m.msg_control = control;
+  m.msg_controllen = sizeof control;
+  const ssize_t n = ::recvmsg(fd_, &m, MSG_DONTWAIT);
   if (n < 0) {
     buf.clear();
     return false;
+  }
+  for (cmsghdr* c = CMSG_FIRSTHDR(&m); c != nullptr; c = CMSG_NXTHDR(&m, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) std::memcpy(&kernel_drops_, CMSG_DATA(c), sizeof kernel_drops_);
   }
   buf.resize(static_cast<std::size_t>(n));
   from = Endpoint{ntohl(a.sin_addr.s_addr), ntohs(a.sin_port)};

@@ -41,11 +41,16 @@ class UdpSocket {
   /// One waiting datagram into buf (resized to it); false when none waits.
   bool receive(std::vector<std::uint8_t>& buf, Endpoint& from);
 
+  /// Datagrams the kernel dropped on this socket because its buffer was full (SO_RXQ_OVFL),
+  /// as of the last receive: what a flood costs.
+  std::uint32_t kernel_drops() const { return kernel_drops_; }
+
   Endpoint local() const;
   int fd() const { return fd_; }
 
  private:
   int fd_ = -1;
+  std::uint32_t kernel_drops_ = 0;
 };
 
 }  // namespace swiftlet::natnet

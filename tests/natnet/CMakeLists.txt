@@ -1,5 +1,5 @@
 swiftlet_gtest(test_natnet
-  SOURCES test_optitrack_frame.cpp test_natnet_packet.cpp test_natnet_params.cpp
+  SOURCES test_optitrack_frame.cpp test_natnet_packet.cpp test_natnet_params.cpp test_natnet_ingest.cpp
   LIBS swiftlet_natnet swiftlet_params)
 
 # The fuzz loop again, in an executable of its own built with AddressSanitizer and

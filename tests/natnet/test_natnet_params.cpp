@@ -23,7 +23,7 @@ TEST(NatNetParams, DefaultsAreMotivesAndValid) {
   EXPECT_EQ(p.data_port, 1511u);
   EXPECT_EQ(p.command_port, 1510u);
   EXPECT_EQ(p.connection, "multicast");
-  EXPECT_EQ(p.version, "from_server");
+  EXPECT_EQ(p.version, "from-server");
   EXPECT_EQ(params::check(p), "");
   EXPECT_EQ(params::check(NatNetServerParams{}), "");
 }
@@ -34,7 +34,7 @@ TEST(NatNetParams, BadValuesNameKeyValueAndAllowed) {
   EXPECT_NE(port.find("70000"), std::string::npos) << port;
   EXPECT_NE(port.find("[1, 65535]"), std::string::npos) << port;
   const std::string version = error_of({}, "version=2.9");
-  EXPECT_NE(version.find("allowed: from_server, 3.0, 3.1, 4.0, 4.1"), std::string::npos) << version;
+  EXPECT_NE(version.find("allowed: from-server, 3.0, 3.1, 4.0, 4.1"), std::string::npos) << version;
   const std::string address = error_of({}, "server_address=motive.local");
   EXPECT_NE(address.find("key 'server_address'"), std::string::npos) << address;
   EXPECT_NE(address.find("'motive.local'"), std::string::npos) << address;

@@ -29,6 +29,7 @@ constexpr ExecutableRole kRoles[] = {
     // executable  vehicle seed_key      stage               clock  by_hand rt     control records
     {"plant",      true,   "imu.seed",   0,                  true,  false,  true,  false,  false},
     {"mocap",      false,  "mocap.seed", 0,                  false, true,   true,  false,  false},
+    {"natnet",     false,  nullptr,      0,                  false, true,   true,  false,  false},
     {"estimator",  true,   nullptr,      1,                  false, true,   true,  false,  false},
     {"guidance",   true,   nullptr,      2,                  false, true,   true,  true,   false},
     {"attitude",   true,   nullptr,      kLastPipelineStage, false, true,   true,  false,  false},
