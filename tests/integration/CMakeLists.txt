@@ -191,6 +191,6 @@ swiftlet_flights_without_gap()
 
 # The NatNet path as processes on loopback unicast: mock Motive server (mocap, output: natnet)
 # -> the NatNet ingest -> mocap/pose, and garbage on the data port (domain 225, UDP 6510-6511).
-swiftlet_gtest(test_natnet_link SOURCES test_natnet_link.cpp LIBS swiftlet_common)
+swiftlet_gtest(test_natnet_link SOURCES test_natnet_link.cpp LIBS swiftlet_common swiftlet_natnet)
 target_compile_definitions(test_natnet_link PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(test_natnet_link swiftlet_natnet_node swiftlet_mocap_node)

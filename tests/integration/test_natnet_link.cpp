@@ -1,11 +1,13 @@
-// The NatNet path as processes on loopback unicast: the mocap as a mock Motive server
-// (output: natnet) -> UDP -> the NatNet ingest -> mocap/pose. The test publishes sim/truth
-// itself (a still pose), so that every pose can be checked against it. DDS domain 225 and UDP
-// ports 6510 (command) and 6511 (data), below every test domain's DDS ports (tests/README.md).
+// The NatNet path as processes on loopback: the mocap as a mock Motive server (output: natnet)
+// -> UDP -> the NatNet ingest -> mocap/pose, in unicast and then through the multicast group.
+// The test publishes sim/truth itself (a still pose), so that every pose can be checked against
+// it. DDS domain 225 and UDP ports 6510 (command) and 6511 (data), below every test domain's DDS
+// ports (tests/README.md); the two runs take turns on them.
 #include "common/dds_node.hpp"
 #include "common/eigen_msg.hpp"
 #include "common/process.hpp"
 #include "common/time.hpp"
+#include "components/natnet/natnet_writer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,21 +79,25 @@ std::uint64_t drops(const msg::Health& h, const std::string& input, const std::s
   return n;
 }
 
-TEST(NatNetLink, MockMotiveServerToIngestToMocapPose) {
+// One mock server and one ingest; multicast: through 239.255.42.99 on the loopback interface.
+void run_link(bool multicast) {
+  SCOPED_TRACE(multicast ? "multicast" : "unicast");
   const std::map<std::string, std::string> env{{"SWIFTLET_LOG_DIR", ::testing::TempDir()}};
-  const std::string ports_ingest = "natnet.command_port=" + std::to_string(kCommandPort);
+  const std::string tag = multicast ? "multicast" : "unicast";
   ChildProcess ingest({bin("swiftlet_natnet"), "--domain", std::to_string(kDomain), "--health-rate", "10", "--set",
-                       "natnet.connection=unicast", "--set", "natnet.server_address=127.0.0.1", "--set",
-                       "natnet.local_address=127.0.0.1", "--set", ports_ingest, "--set",
-                       "natnet.data_port=" + std::to_string(kDataPort), "--set", "natnet.rigid_body_id=3", "--set",
-                       "natnet.connect_retry_s=0.2"},
-                      env, temp_file("natnet.out"));
+                       "natnet.connection=" + tag, "--set", "natnet.server_address=127.0.0.1", "--set",
+                       "natnet.local_address=127.0.0.1", "--set", "natnet.command_port=" + std::to_string(kCommandPort),
+                       "--set", "natnet.data_port=" + std::to_string(kDataPort), "--set", "natnet.rigid_body_id=3",
+                       "--set", "natnet.connect_retry_s=0.2"},
+                      env, temp_file("natnet_" + tag + ".out"));
   ChildProcess mocap({bin("swiftlet_mocap"), "--domain", std::to_string(kDomain), "--health-rate", "10", "--set",
-                      "output=natnet", "--set", "natnet.destination=127.0.0.1", "--set",
+                      "output=natnet", "--set",
+                      std::string("natnet.destination=") + (multicast ? "239.255.42.99" : "127.0.0.1"), "--set",
                       "natnet.local_address=127.0.0.1", "--set", "natnet.command_port=" + std::to_string(kCommandPort),
                       "--set", "natnet.data_port=" + std::to_string(kDataPort), "--set", "mocap.rigid_body_id=3",
                       "--set", "mocap.position_noise_m=0.002", "--set", "mocap.heading_noise_rad=0.004"},
-                     env, temp_file("mocap.out"));
+                     env, temp_file("mocap_" + tag + ".out"));
+  auto log_of = [&](const char* who) { return read_file(temp_file(std::string(who) + "_" + tag + ".out")); };
 
   Node node(NodeOptions{"test", kDomain, ""});
   auto truth_pub = node.publisher<msg::GroundTruth>(topics::kTruth, "sensor");
@@ -122,8 +128,8 @@ TEST(NatNetLink, MockMotiveServerToIngestToMocapPose) {
   } join{running, plant};
 
   ASSERT_TRUE(wait_for([&] { return pose->received() >= 100; }, 30s))
-      << "poses received: " << pose->received() << "\n--- natnet:\n" << read_file(temp_file("natnet.out"))
-      << "\n--- mocap:\n" << read_file(temp_file("mocap.out"));
+      << "poses received: " << pose->received() << "\n--- natnet:\n" << log_of("natnet") << "\n--- mocap:\n"
+      << log_of("mocap");
 
   // Every pose is the truth within the noise (2 mm, 4 mrad std: 10 sigma), tracked, of body 3,
   // and stamped no later than it arrived.
@@ -149,25 +155,45 @@ TEST(NatNetLink, MockMotiveServerToIngestToMocapPose) {
   }
   send_udp({7, 0, 100, 0, 1, 2});
   send_udp({42, 0, 0, 0});
+  // Well-formed frames of the server's version (4.1) with a NaN position, and with the rigid
+  // bodies' byte count pointing past the packet.
+  natnet::Frame bad;
+  bad.rigid_bodies.resize(1);
+  bad.rigid_bodies[0].id = 3;
+  bad.rigid_bodies[0].params = natnet::kTrackingValid;
+  bad.rigid_bodies[0].x = std::nanf("");
+  send_udp(natnet::write_frame(bad, natnet::Version{4, 1}));
+  bad.rigid_bodies[0].x = 0.0f;
+  std::vector<std::uint8_t> overrun = natnet::write_frame(bad, natnet::Version{4, 1});
+  overrun[4 + 4 + 8 + 8 + 4 + 1] = 0x7f;  // frame number, two empty sections, the body count: its byte count
+  send_udp(overrun);
   ASSERT_TRUE(wait_for([&] {
     const auto h = health->latest();
-    return h && drops(*h, "natnet/data") >= 150;
+    return h && drops(*h, "natnet/data") >= 150 && drops(*h, "natnet/data", "non-finite") > 0 &&
+           drops(*h, "natnet/data", "byte-count-overrun") > 0;
   }, 20s)) << "garbage not counted; last health: " << (health->latest() ? health->latest()->detail() : "none");
   const auto h = health->latest();
   EXPECT_GE(drops(*h, "natnet/data", "truncated"), 1u);
   EXPECT_GE(drops(*h, "natnet/data", "unexpected-message"), 1u);
+  EXPECT_EQ(drops(*h, "natnet/data", "non-finite"), 1u);
+  EXPECT_EQ(drops(*h, "natnet/data", "byte-count-overrun"), 1u);
   for (const auto& d : h->drops()) std::cout << "dropped " << d.topic() << " " << d.reason() << ": " << d.count() << "\n";
 
   // The ingest lives on and still publishes.
   const std::uint64_t before = pose->received();
   EXPECT_TRUE(wait_for([&] { return pose->received() >= before + 50; }, 20s));
-  EXPECT_FALSE(ingest.poll().has_value()) << read_file(temp_file("natnet.out"));
+  EXPECT_FALSE(ingest.poll().has_value()) << log_of("natnet");
   EXPECT_EQ(health->latest()->state(), msg::HEALTH_OK) << health->latest()->detail();
 
   const ExitStatus si = ingest.terminate(10s);
   const ExitStatus sm = mocap.terminate(10s);
   EXPECT_TRUE(si.exited && si.code == 0) << si.describe();
   EXPECT_TRUE(sm.exited && sm.code == 0) << sm.describe();
+}
+
+TEST(NatNetLink, MockMotiveServerToIngestToMocapPose) {
+  run_link(false);
+  run_link(true);
 }
 
 TEST(NatNetLink, NatNetPathRefusesLockstep) {
