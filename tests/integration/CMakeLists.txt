@@ -194,3 +194,12 @@ swiftlet_flights_without_gap()
 swiftlet_gtest(test_natnet_link SOURCES test_natnet_link.cpp LIBS swiftlet_common swiftlet_natnet)
 target_compile_definitions(test_natnet_link PRIVATE SWIFTLET_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(test_natnet_link swiftlet_natnet_node swiftlet_mocap_node)
+
+# Real time with mocap over NatNet (mock Motive server -> swiftlet_natnet -> mocap/pose): the
+# forward primitive completes with its expect: block. A pool domain; real-time flights run alone.
+swiftlet_pool_domain(domain)
+add_test(NAME scenario.realtime_natnet
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward-natnet.yaml --quiet
+    --domain ${domain} --out ${CMAKE_BINARY_DIR}/test-runs/realtime_natnet)
+set_tests_properties(scenario.realtime_natnet PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
+swiftlet_domain_lock(scenario.realtime_natnet ${domain})
