@@ -150,10 +150,20 @@ TEST(RunPlan, RefusesRunsThatMustNotStart) {
   EXPECT_EQ(refusal("forward-sideways", o), "--compose runs lockstep only; a real-time run needs processes (drop --compose)");
   o.mode = "";
   EXPECT_NE(refusal("failover", o).find("a kill fault on 'guidance' needs a process to kill"), std::string::npos);
+  o = {};
+  o.mode = "lockstep";
+  EXPECT_NE(refusal("forward-natnet", o).find("components.mocap: the NatNet path runs in real time only"),
+            std::string::npos)
+      << refusal("forward-natnet", o);
+  o.set = {"mocap.output=dds"};
+  EXPECT_NE(refusal("forward-natnet", o).find("components.natnet: the NatNet path runs in real time only"),
+            std::string::npos);
+  o = {};
+  EXPECT_EQ(refusal("forward-natnet", o), "");  // its own mode: realtime
 }
 
 TEST(RunPlan, ExecutableRolesAreTheOnlyList) {
-  for (const char* e : {"plant", "mocap", "estimator", "guidance", "attitude", "recorder"}) {
+  for (const char* e : {"plant", "mocap", "natnet", "estimator", "guidance", "attitude", "recorder"}) {
     ASSERT_NE(role_of(e), nullptr) << e;
   }
   EXPECT_EQ(role_of("autopilot"), nullptr);

@@ -164,6 +164,14 @@ void check_options(const RunPlan& plan, const LaunchOptions& o) {
     }
   }
   if (plan.lockstep) {
+    // A UDP hop has no lockstep barrier: nothing would tell the clock that a frame sent in one
+    // tick was read before the next (docs/natnet.md, Lockstep).
+    for (const auto& c : s.components) {
+      if (c.executable == "natnet" || (c.executable == "mocap" && plan.configured(c, "output") == "natnet")) {
+        throw ParamError(s.path + ": components." + c.name +
+                         ": the NatNet path runs in real time only (a UDP hop has no lockstep barrier); use --realtime");
+      }
+    }
     for (const auto& f : s.faults) {
       const ComponentSpec* c = s.find(f.component);
       if (f.kind != "set" && c && role_of(c->executable)->clock_master) {
