@@ -66,8 +66,8 @@ class NatNetNode {
     const std::int64_t mono_ns = monotonic_ns();
     handshake(mono_ns);
     // In unicast, Motive may send frames to the socket that connected, or to the data port.
-    drain(*command_, kCommandInput);
-    drain(*data_, kDataInput);
+    drain(*command_, kCommandInput, counted_overflow_command_);
+    drain(*data_, kDataInput, counted_overflow_data_);
     report(now_ns);
   }
 
@@ -87,7 +87,8 @@ class NatNetNode {
     }
   }
 
-  void drain(UdpSocket& socket, const char* input) {
+  // counted: the socket's kernel drops already added to Health.
+  void drain(UdpSocket& socket, const char* input, std::uint32_t& counted) {
     Endpoint from;
     for (int i = 0; i < kMaxDatagramsPerRun && socket.receive(buf_, from); ++i) {
       const bool had_server = ingest_.server().has_value();
@@ -105,7 +106,6 @@ class NatNetNode {
                        to_string(ingest_.version().value_or(Version{})));
       }
     }
-    std::uint32_t& counted = input == kDataInput ? counted_overflow_data_ : counted_overflow_command_;
     if (socket.kernel_drops() != counted) {
       ctx_.node.drops().add(input, "overflow", std::uint32_t(socket.kernel_drops() - counted));
       counted = socket.kernel_drops();

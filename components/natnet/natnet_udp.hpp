@@ -41,8 +41,9 @@ class UdpSocket {
   /// One waiting datagram into buf (resized to it); false when none waits.
   bool receive(std::vector<std::uint8_t>& buf, Endpoint& from);
 
-  /// Datagrams the kernel dropped on this socket because its buffer was full (SO_RXQ_OVFL),
-  /// as of the last receive: what a flood costs.
+  /// Datagrams the kernel dropped on this socket because its buffer was full (SO_RXQ_OVFL):
+  /// what a flood costs. The kernel reports the count with the next datagram it queues after
+  /// the drops, so it shows once one more datagram has been received.
   std::uint32_t kernel_drops() const { return kernel_drops_; }
 
   Endpoint local() const;

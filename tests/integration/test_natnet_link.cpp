@@ -179,6 +179,24 @@ void run_link(bool multicast) {
   EXPECT_EQ(drops(*h, "natnet/data", "byte-count-overrun"), 1u);
   for (const auto& d : h->drops()) std::cout << "dropped " << d.topic() << " " << d.reason() << ": " << d.count() << "\n";
 
+  // A flood: 20000 datagrams as fast as one socket sends them. Each is either read and dropped
+  // or dropped by the kernel for a full buffer (counted as overflow); none is lost uncounted.
+  const std::uint64_t dropped_before = drops(*h, "natnet/data");
+  {
+    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(kDataPort);
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const std::uint8_t junk[8] = {42, 0, 4, 0, 1, 2, 3, 4};
+    for (int i = 0; i < 20000; ++i) ::sendto(fd, junk, sizeof junk, 0, reinterpret_cast<const sockaddr*>(&a), sizeof a);
+    ::close(fd);
+  }
+  EXPECT_TRUE(wait_for([&] { return drops(*health->latest(), "natnet/data") >= dropped_before + 20000; }, 20s))
+      << drops(*health->latest(), "natnet/data") - dropped_before;
+  std::cout << "flood: " << drops(*health->latest(), "natnet/data", "overflow") << " of 20000 dropped by the kernel\n";
+
   // The ingest lives on and still publishes.
   const std::uint64_t before = pose->received();
   EXPECT_TRUE(wait_for([&] { return pose->received() >= before + 50; }, 20s));

@@ -15,3 +15,6 @@ target_link_options(natnet_fuzz_sanitized PRIVATE -fsanitize=address,undefined)
 add_test(NAME natnet.fuzz_asan_ubsan COMMAND natnet_fuzz_sanitized)
 set_tests_properties(natnet.fuzz_asan_ubsan PROPERTIES LABELS unit TIMEOUT 120
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+# The UDP sockets on loopback, on ports the kernel picks (no fixed port, no DDS).
+swiftlet_gtest(test_natnet_udp SOURCES test_natnet_udp.cpp LIBS swiftlet_natnet_udp)
