@@ -4,11 +4,14 @@ swiftlet_gtest(test_natnet
 
 # The fuzz loop again, in an executable of its own built with AddressSanitizer and
 # UndefinedBehaviorSanitizer from the parser's sources, so that the normal build runs it
-# sanitized too (the libraries themselves are sanitized only with SWIFTLET_SANITIZE).
+# sanitized too (the libraries themselves are sanitized only with SWIFTLET_SANITIZE); the
+# ingest's sources with them, as the loop feeds it every case.
 add_executable(natnet_fuzz_sanitized natnet_fuzz_main.cpp
   ${CMAKE_SOURCE_DIR}/components/natnet/natnet_packet.cpp
-  ${CMAKE_SOURCE_DIR}/components/natnet/natnet_writer.cpp)
-target_link_libraries(natnet_fuzz_sanitized PRIVATE swiftlet_warnings swiftlet_root_include)
+  ${CMAKE_SOURCE_DIR}/components/natnet/natnet_writer.cpp
+  ${CMAKE_SOURCE_DIR}/components/natnet/natnet_ingest.cpp
+  ${CMAKE_SOURCE_DIR}/components/natnet/optitrack_frame.cpp)
+target_link_libraries(natnet_fuzz_sanitized PRIVATE Eigen3::Eigen swiftlet_warnings swiftlet_root_include)
 target_compile_options(natnet_fuzz_sanitized PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all
   -fno-omit-frame-pointer)
 target_link_options(natnet_fuzz_sanitized PRIVATE -fsanitize=address,undefined)

@@ -3,13 +3,16 @@
 // the sanitized executable (natnet_fuzz_sanitized, ctest natnet.fuzz_asan_ubsan): random
 // datagrams, and golden and written packets mutated (bit flips, bytes, boundary integers, cuts,
 // insertions). A parse must never read out of bounds (the sanitizers see it) and an Ok frame
-// must write back to the very bytes it came from.
+// must write back to the very bytes it came from. The ingest takes every case too, so that its
+// conversions and sample clock see whatever a frame can hold.
 
+#include "components/natnet/natnet_ingest.hpp"
 #include "components/natnet/natnet_packet.hpp"
 #include "components/natnet/natnet_writer.hpp"
 #include "tests/natnet/golden_bytes.hpp"
 
 #include <cstdint>
+#include <cmath>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -22,6 +25,8 @@ struct Totals {
   std::uint64_t ok = 0;
   std::uint64_t refused = 0;
   std::uint64_t rewrite_mismatch = 0;  // Ok frames that did not write back identically (must be 0)
+  std::uint64_t poses = 0;             // cases the ingest turned into a pose
+  std::uint64_t bad_poses = 0;         // poses with a non-finite or non-unit value (must be 0)
 };
 
 /// SWIFTLET_RANDOM_COUNT, else fallback.
@@ -102,6 +107,16 @@ inline Totals run(std::uint64_t cases, std::uint64_t seed) {
   const auto corpus = seeds();
   const Version versions[] = {Version{3, 0}, Version{3, 1}, Version{4, 0}, Version{4, 1}, Version{2, 9}, Version{5, 0}};
   Totals t;
+  NatNetParams ingest_params;
+  ingest_params.rigid_body_id = 1;
+  NatNetIngest ingest(ingest_params);
+  {
+    ServerInfo s;
+    s.server.natnet = Version{4, 1};
+    s.clock_hz = 1000000;
+    const auto b = write_server_info(s);
+    ingest.on_datagram(b, 0);
+  }
   Frame frame;
   ServerInfo info;
   ConnectRequest connect;
@@ -133,6 +148,11 @@ inline Totals run(std::uint64_t cases, std::uint64_t seed) {
     }
     (void)parse_server_info(p.data(), p.size(), info);
     (void)parse_connect(p.data(), p.size(), connect);
+    const IngestResult in = ingest.on_datagram(p, std::int64_t(i) * 1000000);
+    if (in.pose) {
+      ++t.poses;
+      if (!in.pose->p_WB.allFinite() || std::abs(in.pose->q_WB.norm() - 1.0) > 1e-9) ++t.bad_poses;
+    }
     ++t.cases;
   }
   return t;

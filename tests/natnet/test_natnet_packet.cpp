@@ -381,9 +381,12 @@ TEST(NatNetFuzz, RandomAndMutatedPacketsNeverCrash) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(t.cases, cases);
   EXPECT_EQ(t.rewrite_mismatch, 0u);
+  EXPECT_EQ(t.bad_poses, 0u);
+  EXPECT_GT(t.poses, 0u);
   EXPECT_GT(t.ok, 0u);       // the mutations leave some packets valid ...
   EXPECT_GT(t.refused, 0u);  // ... and break most
-  std::cout << t.cases << " cases in " << s << " s: " << t.ok << " ok, " << t.refused << " refused\n";
+  std::cout << t.cases << " cases in " << s << " s: " << t.ok << " ok, " << t.refused << " refused, " << t.poses
+            << " poses\n";
 }
 
 }  // namespace
