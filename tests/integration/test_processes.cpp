@@ -279,7 +279,7 @@ TEST(Processes, ParamSetIsValidatedAsAtStartUpAndGetReadsIt) {
 
   r = param({"get", "mocap.no_such_key"}, "param_get_unknown");
   EXPECT_EQ(r.status.code, 2) << r.output;
-  EXPECT_NE(r.output.find("unknown key 'no_such_key'; known keys: loop_rate_hz, mocap.rate_hz"), std::string::npos)
+  EXPECT_NE(r.output.find("unknown key 'no_such_key'; known keys: loop_rate_hz, output, mocap.rate_hz"), std::string::npos)
       << r.output;
   EXPECT_TRUE(mocap.terminate(10s).code == 0);
 }
