@@ -181,17 +181,18 @@ class MocapNode {
     window_published_ = 0;
     window_untracked_ = 0;
     window_start_ns_ = now_ns;
+    const char* verb = server_ ? "sending NatNet frames at" : "publishing";
     if (!have_truth_) {
       ctx_.health.set(msg::HEALTH_STARTING, "waiting for sim/truth");
     } else if (untracked > 0) {
-      ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("publishing {:.1f} Hz, {} samples untracked in the last {:.1f} s",
+      ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("{} {:.1f} Hz, {} samples untracked in the last {:.1f} s", verb,
                                                         rate_hz, untracked, window_s));
     } else if (rate_hz < 0.5 * p_.mocap.rate_hz) {
-      ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("publishing {:.1f} Hz of {:.1f} Hz (losses: {} dropout, {} outage)",
+      ctx_.health.set(msg::HEALTH_DEGRADED, fmt::format("{} {:.1f} Hz of {:.1f} Hz (losses: {} dropout, {} outage)", verb,
                                                         rate_hz, p_.mocap.rate_hz, source_.stats().dropout,
                                                         source_.stats().outage + source_.stats().untracked));
     } else {
-      ctx_.health.set(msg::HEALTH_OK, fmt::format("publishing {:.1f} Hz of {:.1f} Hz", rate_hz, p_.mocap.rate_hz));
+      ctx_.health.set(msg::HEALTH_OK, fmt::format("{} {:.1f} Hz of {:.1f} Hz", verb, rate_hz, p_.mocap.rate_hz));
     }
   }
 
