@@ -46,6 +46,9 @@ IngestResult NatNetIngest::on_datagram(const std::uint8_t* data, std::size_t siz
     return {};
   }
   if (id < 0) return {std::nullopt, to_string(ParseResult::Truncated)};
+  // What a Motive server may say on the command channel besides the server info: taken in and
+  // not counted, as it is no bad input.
+  if (id == kResponse || id == kMessageString || id == kUnrecognizedRequest) return {};
   return {std::nullopt, kUnexpectedMessage};
 }
 

@@ -19,8 +19,11 @@ namespace swiftlet::natnet {
 enum MessageId : std::uint16_t {
   kConnect = 0,      // client -> server, command port: "tell me who you are"
   kServerInfo = 1,   // server -> client: application and NatNet version, clock, data port
+  kResponse = 3,     // server -> client: the answer to a request (the ingest sends none)
   kFrameOfData = 7,  // server -> client, data port: one frame of mocap data
+  kMessageString = 8,  // server -> client: a text message
   kKeepAlive = 10,   // client -> server (unicast): keep streaming to me
+  kUnrecognizedRequest = 100,  // server -> client: it did not understand what we sent
 };
 
 inline constexpr std::size_t kHeaderBytes = 4;        // message id + payload byte count

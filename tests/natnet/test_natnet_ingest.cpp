@@ -127,6 +127,8 @@ TEST(NatNetIngest, DropsUntrackedMissingStaleAndBadFrames) {
   EXPECT_EQ(ingest.on_datagram(garbage, 0).drop, "truncated");
   garbage = {5, 0, 0, 0};
   EXPECT_EQ(ingest.on_datagram(garbage, 0).drop, "unexpected-message");
+  garbage = {8, 0, 3, 0, 'h', 'i', 0};  // a message string from Motive: taken, not counted
+  EXPECT_EQ(ingest.on_datagram(garbage, 0).drop, "");
   garbage = {1};
   EXPECT_EQ(ingest.on_datagram(garbage, 0).drop, "truncated");
   EXPECT_EQ(ingest.on_datagram(server_info(Version{2, 9}, 0), 0).drop, "unknown-version");
