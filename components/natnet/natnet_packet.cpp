@@ -1,5 +1,6 @@
 #include "components/natnet/natnet_packet.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 

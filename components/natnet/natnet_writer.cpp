@@ -1,5 +1,6 @@
 #include "components/natnet/natnet_writer.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace swiftlet::natnet {

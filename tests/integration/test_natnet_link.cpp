@@ -21,9 +21,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace {
 
