@@ -55,6 +55,10 @@ std::string NatNetParams::validate() const {
 std::string NatNetServerParams::validate() const {
   if (!parse_ipv4(destination)) return address_error("destination", destination);
   if (!parse_ipv4(local_address)) return address_error("local_address", local_address);
+  // On one host the frames would come back to the server's own command socket.
+  if (command_port == data_port) {
+    return "key 'data_port': value " + std::to_string(data_port) + " is the command port too; allowed: another port";
+  }
   return {};
 }
 

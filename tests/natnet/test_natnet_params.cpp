@@ -46,6 +46,12 @@ TEST(NatNetParams, BadValuesNameKeyValueAndAllowed) {
   unicast.connection = "unicast";
   EXPECT_EQ(error_of(unicast, "multicast_group=10.0.0.1"), "");  // unused in unicast
   EXPECT_NE(error_of({}, "data_port=1510").find("command port"), std::string::npos);
+  NatNetServerParams server;
+  server.data_port = 1510;
+  EXPECT_NE(params::check(server).find("key 'data_port': value 1510 is the command port too"), std::string::npos);
+  server.data_port = 1511;
+  server.destination = "239.255.42";
+  EXPECT_NE(params::check(server).find("key 'destination'"), std::string::npos);
 }
 
 TEST(NatNetParams, Ipv4) {
