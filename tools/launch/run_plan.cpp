@@ -29,6 +29,7 @@ constexpr ExecutableRole kRoles[] = {
     // executable  vehicle seed_key      stage               clock  by_hand rt     control records
     {"plant",      true,   "imu.seed",   0,                  true,  false,  true,  false,  false},
     {"mocap",      false,  "mocap.seed", 0,                  false, true,   true,  false,  false},
+    {"natnet",     false,  nullptr,      0,                  false, true,   true,  false,  false},
     {"estimator",  true,   nullptr,      1,                  false, true,   true,  false,  false},
     {"guidance",   true,   nullptr,      2,                  false, true,   true,  true,   false},
     {"attitude",   true,   nullptr,      kLastPipelineStage, false, true,   true,  false,  false},
@@ -163,6 +164,14 @@ void check_options(const RunPlan& plan, const LaunchOptions& o) {
     }
   }
   if (plan.lockstep) {
+    // A UDP hop has no lockstep barrier: nothing would tell the clock that a frame sent in one
+    // tick was read before the next (docs/natnet.md, Lockstep).
+    for (const auto& c : s.components) {
+      if (c.executable == "natnet" || (c.executable == "mocap" && plan.configured(c, "output") == "natnet")) {
+        throw ParamError(s.path + ": components." + c.name +
+                         ": the NatNet path runs in real time only (a UDP hop has no lockstep barrier); use --realtime");
+      }
+    }
     for (const auto& f : s.faults) {
       const ComponentSpec* c = s.find(f.component);
       if (f.kind != "set" && c && role_of(c->executable)->clock_master) {
