@@ -78,6 +78,15 @@ bool udp_only() {
   return udp;
 }
 
+// Participants of one process (`launch --compose` runs every component on a thread of its own)
+// are created and deleted one at a time. Fast DDS 2.9 reads the user name with getpwuid(),
+// whose result is static storage: ThreadSanitizer showed one thread's strlen() of it while
+// another's getpwuid() rewrote it.
+std::mutex& participant_lifecycle_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 }  // namespace
 
 Node::Node(NodeOptions options) : options_(std::move(options)) {
@@ -102,7 +111,10 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     pqos.transport().use_builtin_transports = false;
     pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
-  participant_ = factory->create_participant(options_.domain_id, pqos);
+  {
+    std::lock_guard lifecycle(participant_lifecycle_mutex());
+    participant_ = factory->create_participant(options_.domain_id, pqos);
+  }
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
   guid_prefix_ = participant_->guid().guidPrefix;
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
@@ -114,6 +126,7 @@ Node::~Node() {
   if (!participant_) return;
   // Writers and readers are owned by Publisher/Subscriber objects, which components destroy
   // before the node; whatever is left goes here.
+  std::lock_guard lifecycle(participant_lifecycle_mutex());
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
