@@ -273,6 +273,14 @@ TEST(Processes, ParamSetIsValidatedAsAtStartUpAndGetReadsIt) {
   r = param({"get", "mocap.mocap.rate_hz"}, "param_get_2");
   EXPECT_NE(r.output.find("mocap.mocap.rate_hz: 10"), std::string::npos) << r.output;
 
+  // A key read once at start-up is refused while the component runs, and keeps its value.
+  r = param({"set", "mocap.loop_rate_hz", "256"}, "param_set_startup_only");
+  EXPECT_NE(r.status.code, 0) << r.output;
+  EXPECT_NE(r.output.find("loop_rate_hz applies at start-up only"), std::string::npos) << r.output;
+  r = param({"get", "mocap.loop_rate_hz"}, "param_get_startup_only");
+  EXPECT_EQ(r.status.code, 0) << r.output;
+  EXPECT_NE(r.output.find("mocap.loop_rate_hz: 1000"), std::string::npos) << r.output;
+
   r = param({"get", "mocap.no_such_key"}, "param_get_unknown");
   EXPECT_EQ(r.status.code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown key 'no_such_key'; known keys: loop_rate_hz, output, mocap.rate_hz"), std::string::npos)
