@@ -269,6 +269,7 @@ class GuidanceNode {
     st.origin_ns(state.origin_ns());
     st.controller(std::string(step.controller));
     st.writer(ctx_.node.name().substr(0, 31));
+    st.estimate_writer(state.writer());
     st.mode(landing ? msg::GUIDANCE_LAND : holding ? msg::GUIDANCE_HOLD : to_msg(s.mode));
     st.plan_id(mission.plan().id);
     st.waypoint_index(static_cast<std::uint32_t>(mission.index()));

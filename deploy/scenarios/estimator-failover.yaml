@@ -24,6 +24,11 @@ faults:
   - {at_s: 2.5, kill: estimator}
 expect:
   outcome: completed
+  # The guidance flew on the standby's estimates after the kill, and on nobody else's.
+  estimate_handovers.length: {min: 1, max: 1}
+  estimate_handovers[0].from: estimator
+  estimate_handovers[0].to: standby
+  estimate_handovers[0].at_s: {min: 2.5, max: 3.0}
   legs[1].min_distance_m: {max: 0.3}
   legs[2].min_distance_m: {max: 0.3}
 # Vehicle: sized for the thesis's Bebop (the default vehicle:); docs/vehicles.md says what

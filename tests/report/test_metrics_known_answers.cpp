@@ -126,6 +126,30 @@ TEST(HandoverMetrics, NoHandoverWithOneWriterAndNoSinkWhenClimbing) {
   EXPECT_EQ(h2[0]["altitude_loss_m"].get<double>(), 0.0);
 }
 
+// Two guidance processes report status; only the followed one's estimate_writer counts. The
+// flown guidance computes from "estimator" until 2.000 s (run time) and from "standby" from
+// 2.010 s; the unfollowed "standby-guidance" names "other" throughout, which must not show.
+TEST(HandoverMetrics, EstimateHandoverOfTheFollowedGuidance) {
+  RunData run;
+  run.t0_ns = 1000 * kMs;
+  for (int ms = 0; ms <= 4000; ms += 10) {
+    const std::int64_t t = run.t0_ns + ms * kMs;
+    add_motor(run, t, "guidance");
+    for (const char* writer : {"guidance", "standby-guidance"}) {
+      msg::GuidanceStatus st;
+      st.stamp_ns(static_cast<std::uint64_t>(t));
+      st.writer(writer);
+      st.estimate_writer(std::string(writer) == "guidance" ? (ms <= 2000 ? "estimator" : "standby") : "other");
+      run.status.push_back({t, t, st});
+    }
+  }
+  const json h = compute_metrics(run)["estimate_handovers"];
+  ASSERT_EQ(h.size(), 1u) << h.dump();
+  EXPECT_EQ(h[0]["from"], "estimator");
+  EXPECT_EQ(h[0]["to"], "standby");
+  EXPECT_NEAR(h[0]["at_s"].get<double>(), 2.010, 1e-9);
+}
+
 TEST(HandoverMetrics, SurviveARecordingRoundTrip) {
   // The writer names must come back from a recording for the metric to exist at all.
   const std::string dir = test::fresh_dir("metrics_handover");

@@ -103,6 +103,20 @@ json handover_metrics(const RunData& run, const OwnerChanges& owners) {
   return out;
 }
 
+// Every change of the estimator that the flown guidance computed from (estimate_writer of the
+// followed guidance's status), after the first: a standby estimator taking over shows here.
+json estimate_handover_metrics(const RunData& run, const StatusList& flown) {
+  json out = json::array();
+  std::string last;
+  for (const auto& s : flown) {
+    const std::string writer = s.msg.estimate_writer().to_string();
+    if (writer.empty() || writer == last) continue;
+    if (!last.empty()) out.push_back({{"from", last}, {"to", writer}, {"at_s", double(s.stamp_ns - run.t0_ns) * 1e-9}});
+    last = writer;
+  }
+  return out;
+}
+
 // First status time at which guidance flew each (lap, waypoint) of the plan.
 std::vector<std::pair<LegKey, std::int64_t>> leg_starts(const StatusList& status, std::uint32_t plan_id) {
   std::vector<std::pair<LegKey, std::int64_t>> out;
@@ -380,6 +394,7 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
   }
 
   m["handovers"] = handover_metrics(run, owners);
+  m["estimate_handovers"] = estimate_handover_metrics(run, owned_status(run, owners));
   m["topics"] = topic_metrics(run);
   m["e2e_latency_us"] = e2e_latency(run);
   m["max_touchdown_speed_mps"] = max_touchdown_speed(run);
