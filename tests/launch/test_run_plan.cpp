@@ -11,7 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 namespace swiftlet::launch {
 namespace {
@@ -188,6 +193,96 @@ TEST(RunDirectory, ModelRecordSaysWhatEachComponentBelieves) {
             "  guidance:\n    guidance.model.mass_scale: 1.2\n    guidance.model.drag_scale: 1.0\n"
             "    guidance.vehicle.max_tilt_deg: 30\n"
             "  attitude:\n    indi.effectiveness_scale: 1\n    indi.max_tilt_deg: 25\n");
+}
+
+// Network namespaces as ip netns keeps them: a file per name in SWIFTLET_NETNS_DIR.
+class Hosts : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("swiftlet-netns-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    ::setenv("SWIFTLET_NETNS_DIR", dir_.c_str(), 1);
+  }
+  void TearDown() override {
+    ::unsetenv("SWIFTLET_NETNS_DIR");
+    std::filesystem::remove_all(dir_);
+  }
+  void make_namespaces() {
+    for (const char* ns : {"swiftlet-ground", "swiftlet-vehicle"}) std::ofstream(dir_ / ns).put('\n');
+  }
+  // A scenario file written from `yaml` (its relative paths resolve to deploy/).
+  std::string scenario(const std::string& yaml) {
+    const std::string path = (dir_ / "scenario.yaml").string();
+    std::ofstream(path) << yaml;
+    return path;
+  }
+  std::string refusal_of(const std::string& scenario_path, const LaunchOptions& o = {}) {
+    try {
+      make_run_plan(load_scenario(scenario_path), o, 131, "/tmp/rooms-plan");
+    } catch (const params::ParamError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+const char* kSplit =
+    "description: two hosts\nmode: realtime\nflightplan: flightplans/rectangle-lap.yaml\n"
+    "hosts: {ground: swiftlet-ground, vehicle: swiftlet-vehicle, link: swiftlet-g}\n";
+
+TEST_F(Hosts, EachComponentRunsInItsHostsNamespaceOnUdp) {
+  make_namespaces();
+  const RunPlan p = plan_of("rectangle-hosts");
+  ASSERT_TRUE(p.scenario.hosts.split());
+  EXPECT_EQ(names(p), (Args{"plant", "mocap", "natnet", "estimator", "guidance", "attitude", "recorder"}));
+  const std::string ip = ip_executable();
+  ASSERT_FALSE(ip.empty());
+  for (const auto& c : p.components) {
+    // The mock Motive server and the recorder (the launcher's) on the ground, the rest on board.
+    const bool ground = c.spec.name == "mocap" || c.spec.name == "recorder";
+    EXPECT_EQ(Args(c.argv.begin(), c.argv.begin() + 6),
+              (Args{ip, "netns", "exec", ground ? "swiftlet-ground" : "swiftlet-vehicle",
+                    tools::sibling_executable("swiftlet_" + c.spec.executable), "--name"}))
+        << c.spec.name;
+    // No shared memory across hosts, whatever the component's transport says.
+    EXPECT_EQ(c.env, (std::map<std::string, std::string>{{"SWIFTLET_TRANSPORT", "udp"}})) << c.spec.name;
+  }
+  const RunPlan faulted = plan_of("rectangle-hosts-link-down");
+  ASSERT_EQ(faulted.scenario.faults.size(), 1u);
+  EXPECT_EQ(faulted.scenario.faults[0].kind, "link_down");
+  EXPECT_EQ(faulted.scenario.faults[0].link_down_s, 0.5);
+  EXPECT_EQ(faulted.scenario.hosts.link, "swiftlet-g");
+}
+
+TEST_F(Hosts, RefusesRunsThatCannotBeSplit) {
+  const std::string shipped = deploy("scenarios/rectangle-hosts.yaml");
+  EXPECT_EQ(refusal_of(shipped), shipped + ": hosts.ground: network namespace 'swiftlet-ground' does not exist (no " +
+                                     dir_.string() + "/swiftlet-ground); allowed: a namespace of ip netns list, made "
+                                     "with ip netns add");
+  make_namespaces();
+  EXPECT_EQ(refusal_of(shipped), "");
+  LaunchOptions o;
+  o.compose = true;
+  EXPECT_EQ(refusal_of(shipped, o), shipped + ": hosts: a run on two hosts needs processes; drop --compose");
+  o = {};
+  o.mode = "lockstep";
+  EXPECT_NE(refusal_of(shipped, o).find(": hosts: a run on two hosts runs in real time only"), std::string::npos);
+  const std::string sky = scenario(std::string(kSplit) + "components: {plant: {host: sky}}\n");
+  EXPECT_EQ(refusal_of(sky), sky + ": components.plant: key 'host': value 'sky' is not allowed; allowed: ground, vehicle");
+  const std::string no_hosts =
+      scenario("flightplan: flightplans/rectangle-lap.yaml\ncomponents: {plant: {host: ground}}\n");
+  EXPECT_EQ(refusal_of(no_hosts),
+            no_hosts + ": components.plant: key 'host' needs the scenario's hosts: {ground: NETNS, vehicle: NETNS}");
+  const std::string half = scenario("flightplan: flightplans/rectangle-lap.yaml\nhosts: {ground: g}\n"
+                                    "components: {plant: {}}\n");
+  EXPECT_EQ(refusal_of(half), half + ": hosts: ground and vehicle must both name a network namespace (ip netns "
+                                     "list); got ''");
+  const std::string no_link =
+      scenario("flightplan: flightplans/rectangle-lap.yaml\nhosts: {ground: a, vehicle: b}\n"
+               "components: {plant: {}}\nfaults: [{at_s: 1, link_down: 0.5}]\n");
+  EXPECT_EQ(refusal_of(no_link),
+            no_link + ": faults[0]: link_down needs the scenario's hosts: {ground, vehicle, link: INTERFACE}");
 }
 
 }  // namespace

@@ -18,10 +18,17 @@
 #include "tools/launch/run_supervisor.hpp"
 #include "tools/report/metrics.hpp"
 
+#include <fcntl.h>
+#include <sched.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -338,6 +345,22 @@ int Launcher::run() {
   return finish_run_directory(plan_, summary(), quiet_, report_);
 }
 
+// The launcher and the operator's tools are on the ground: a split run's launcher joins the
+// ground namespace before it starts a thread (setns moves the calling thread only), and talks
+// UDP as every process of the run does.
+void enter_ground_host(const RunPlan& plan) {
+  const std::string ns = netns_dir() + "/" + plan.scenario.hosts.ground;
+  const int fd = ::open(ns.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0 || ::setns(fd, CLONE_NEWNET) != 0) {
+    const std::string why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    throw params::ParamError(plan.scenario.path + ": hosts.ground: cannot join network namespace " + ns + " (" + why +
+                             "); a run on two hosts needs root (CAP_SYS_ADMIN)");
+  }
+  ::close(fd);
+  ::setenv("SWIFTLET_TRANSPORT", "udp", 1);
+}
+
 }  // namespace
 
 int run_launch(const LaunchOptions& options) {
@@ -352,6 +375,7 @@ int run_launch(const LaunchOptions& options) {
     const int domain = choose_domain(options);
     const std::string out_dir = default_out_dir(s, options);
     const RunPlan plan = make_run_plan(std::move(s), options, domain, out_dir);
+    if (plan.scenario.hosts.split()) enter_ground_host(plan);
     return Launcher(plan, options).run();
   } catch (const params::ParamError& e) {
     std::cerr << "launch: " << e.what() << "\n";

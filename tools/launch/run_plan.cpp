@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 
@@ -142,6 +143,27 @@ void check_one_vehicle(const RunPlan& plan) {
   }
 }
 
+// A split run (the scenario's hosts:) puts processes in network namespaces: real time, processes
+// and namespaces that exist. Lockstep is refused: its barrier is reliable DDS delivery on one
+// host, and over a network hop every tick would wait a round trip, so the run would no longer
+// say anything about the link (docs/hosts.md, Lockstep).
+void check_hosts(const RunPlan& plan) {
+  const Scenario& s = plan.scenario;
+  if (!s.hosts.split()) return;
+  if (plan.compose) throw ParamError(s.path + ": hosts: a run on two hosts needs processes; drop --compose");
+  if (plan.lockstep) {
+    throw ParamError(s.path + ": hosts: a run on two hosts runs in real time only (lockstep has no barrier across a "
+                     "network hop, docs/hosts.md); use --realtime");
+  }
+  if (ip_executable().empty()) throw ParamError(s.path + ": hosts: the ip tool (iproute2) is not installed");
+  for (const auto& [key, ns] : {std::pair{"ground", s.hosts.ground}, std::pair{"vehicle", s.hosts.vehicle}}) {
+    if (!fs::exists(netns_dir() + "/" + ns)) {
+      throw ParamError(s.path + ": hosts." + key + ": network namespace '" + ns + "' does not exist (no " +
+                       netns_dir() + "/" + ns + "); allowed: a namespace of ip netns list, made with ip netns add");
+    }
+  }
+}
+
 void check_options(const RunPlan& plan, const LaunchOptions& o) {
   const Scenario& s = plan.scenario;
   if (o.rt_chain && !(o.rt_priority >= 1 && o.rt_priority <= 99 - kLastPipelineStage)) {
@@ -189,8 +211,9 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
   pc.spec = c;
   pc.role = role_of(c.executable);
   std::vector<std::string>& a = pc.argv;
-  a = {tools::sibling_executable("swiftlet_" + c.executable), "--name", c.name, "--domain", std::to_string(plan.domain),
-       "--log-dir", plan.logs_dir};
+  if (s.hosts.split()) a = {ip_executable(), "netns", "exec", s.hosts.netns_of(c.host)};
+  a.insert(a.end(), {tools::sibling_executable("swiftlet_" + c.executable), "--name", c.name, "--domain",
+                     std::to_string(plan.domain), "--log-dir", plan.logs_dir});
   if (!c.params.empty()) {
     a.push_back("--params");
     a.push_back(resolve_deploy_path(c.params));
@@ -232,11 +255,25 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
     }
     a.insert(a.end(), {"--lockstep-timeout", std::to_string(o.lockstep_timeout_s)});
   }
-  if (!plan.compose) pc.env["SWIFTLET_TRANSPORT"] = c.transport;
+  // No shared memory across hosts: shared-memory locators of a peer in another namespace would
+  // still be reachable through /dev/shm and bypass the link.
+  if (!plan.compose) pc.env["SWIFTLET_TRANSPORT"] = s.hosts.split() ? "udp" : c.transport;
   return pc;
 }
 
 }  // namespace
+
+std::string netns_dir() {
+  const char* env = std::getenv("SWIFTLET_NETNS_DIR");
+  return env && *env ? env : "/run/netns";
+}
+
+std::string ip_executable() {
+  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
+    if (::access(p, X_OK) == 0) return p;
+  }
+  return {};
+}
 
 const ExecutableRole* role_of(const std::string& executable) {
   for (const ExecutableRole& r : kRoles) {
@@ -275,9 +312,12 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
   check_transition_fit(plan);
   check_pid_file(plan);
   check_one_vehicle(plan);
+  check_hosts(plan);
   check_options(plan, o);
   Scenario& sc = plan.scenario;
-  if (!sc.find("recorder")) sc.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never", sc.transport});
+  if (!sc.find("recorder")) {
+    sc.components.push_back(ComponentSpec{"recorder", "recorder", "", {}, true, "never", sc.transport, "ground"});
+  }
   plan.flightplan = guidance::load_flightplan(resolve_deploy_path(sc.flightplan));
   // Kill, stop, restart and swap faults end a component after its ack. Watching every
   // follower's ack costs a delivery per follower and tick, so only where one is due.

@@ -70,6 +70,11 @@ struct RunPlan {
 /// params::ParamError for a run that must not start (naming the file, key or option).
 RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std::string& out_dir);
 
+/// Where the network namespaces of ip netns live: SWIFTLET_NETNS_DIR (for tests), else /run/netns.
+std::string netns_dir();
+/// The ip tool of iproute2 (an absolute path, for execv), or "" when it is not installed.
+std::string ip_executable();
+
 /// The DDS domain of a launch: --domain, else SWIFTLET_DOMAIN, else one derived from the pid.
 int choose_domain(const LaunchOptions& o);
 

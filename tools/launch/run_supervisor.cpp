@@ -4,6 +4,9 @@
 #include "common/time.hpp"
 
 #include <signal.h>
+#include <spawn.h>
+#include <unistd.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <sstream>
@@ -31,6 +34,26 @@ struct RunSupervisor::Child {
     hosted.reset();
   }
 };
+
+namespace {
+
+// `ip -n GROUND link set LINK up|down`: the hosts' link, from the ground's end. Waited for, so
+// that the fault's event is written after the link changed; "" or why it failed.
+std::string set_link(const Hosts& hosts, const char* state) {
+  std::vector<std::string> args = {ip_executable(), "-n", hosts.ground, "link", "set", hosts.link, state};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return "cannot start " + args[0];
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return "ip -n " + hosts.ground + " link set " + hosts.link + " " + state + " failed";
+  }
+  return {};
+}
+
+}  // namespace
 
 RunSupervisor::RunSupervisor(const RunPlan& plan, RunEvents& events, std::function<void(const std::string&)> on_failure)
     : plan_(plan), events_(events), on_failure_(std::move(on_failure)) {}
@@ -141,6 +164,13 @@ void RunSupervisor::end_component(const PlannedComponent* c, bool kill) {
 
 void RunSupervisor::apply_fault(const Fault& f) {
   const PlannedComponent* c = plan_.find(f.component);
+  if (f.kind == "link_down") {
+    const std::string error = set_link(plan_.scenario.hosts, "down");
+    events_.add("fault", "link " + plan_.scenario.hosts.link + " down for " + std::to_string(f.link_down_s) + " s" +
+                             (error.empty() ? "" : ": " + error));
+    pending_link_ups_.push_back(executor_->now_ns() + s_to_ns(f.link_down_s));
+    return;
+  }
   if (f.kind == "set") {
     const auto eq = f.assignment.find('=');
     msg::ParamRequest r;
@@ -205,6 +235,15 @@ void RunSupervisor::step(std::int64_t now_ns, double t_s) {
       stop.component = it->old->spec.name;
       apply_fault(stop);
       it = pending_stops_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  for (auto it = pending_link_ups_.begin(); it != pending_link_ups_.end();) {
+    if (now_ns >= *it) {
+      const std::string error = set_link(plan_.scenario.hosts, "up");
+      events_.add("link", plan_.scenario.hosts.link + " up" + (error.empty() ? "" : ": " + error));
+      it = pending_link_ups_.erase(it);
     } else {
       ++it;
     }
@@ -274,6 +313,11 @@ void RunSupervisor::stop_watching() {
 
 void RunSupervisor::end_all() {
   stop_watching();
+  // A run that ends while the link is down leaves it up, as it found it.
+  if (!pending_link_ups_.empty()) {
+    set_link(plan_.scenario.hosts, "up");
+    pending_link_ups_.clear();
+  }
   std::lock_guard lock(mutex_);
   for (auto& ch : children_) {
     if (ch->proc && !ch->proc->poll()) ::kill(ch->proc->pid(), SIGTERM);

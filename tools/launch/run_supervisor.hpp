@@ -84,6 +84,7 @@ class RunSupervisor {
   std::size_t next_fault_ = 0;
   std::vector<std::pair<std::int64_t, const PlannedComponent*>> pending_restarts_;  // (ns, component)
   std::vector<PendingStop> pending_stops_;  // real-time swaps waiting for the replacement
+  std::vector<std::int64_t> pending_link_ups_;  // ns at which a link_down fault's link comes up
   std::atomic<bool> finished_{false};
   std::thread watchdog_;
 };

@@ -83,13 +83,18 @@ void read_components(const YAML::Node& root, const std::string& path, Scenario& 
     c.name = kv.first.as<std::string>();
     const std::string where = path + ": components." + c.name;
     const YAML::Node n = kv.second.IsNull() ? YAML::Node(YAML::NodeType::Map) : kv.second;
-    only_keys(n, {"executable", "params", "set", "start", "restart", "transport"}, where);
+    only_keys(n, {"executable", "params", "set", "start", "restart", "transport", "host"}, where);
     c.executable = choice(n, "executable", where, executable_names(), c.name);
     c.params = get<std::string>(n, "params", where, "a file path", "");
     c.set = overrides(n, where);
     c.start = get<bool>(n, "start", where, "true or false", true);
     c.restart = choice(n, "restart", where, {"never", "on-failure"}, "never");
     c.transport = choice(n, "transport", where, {"shm", "udp"}, s.transport);
+    // The recorder is the launcher's: it records where the operator is.
+    c.host = choice(n, "host", where, {"ground", "vehicle"}, c.executable == "recorder" ? "ground" : "vehicle");
+    if (n["host"] && !s.hosts.split()) {
+      throw ParamError(where + ": key 'host' needs the scenario's hosts: {ground: NETNS, vehicle: NETNS}");
+    }
     s.components.push_back(c);
   }
   if (std::count_if(s.components.begin(), s.components.end(),
@@ -111,9 +116,20 @@ void read_faults(const YAML::Node& root, const std::string& path, Scenario& s) {
     if (!faults.IsSequence()) throw ParamError(path + ": key 'faults' must be a list");
     for (std::size_t i = 0; i < faults.size(); ++i) {
       const std::string where = path + ": faults[" + std::to_string(i) + "]";
-      only_keys(faults[i], {"at_s", "kill", "stop", "start", "restart", "swap", "to", "restart_after_s", "set"}, where);
+      only_keys(faults[i],
+                {"at_s", "kill", "stop", "start", "restart", "swap", "to", "restart_after_s", "set", "link_down"}, where);
       Fault f;
       f.at_s = number(faults[i], "at_s", where, 0.0, 86400.0, 0.0);
+      if (faults[i]["link_down"]) {
+        if (faults[i].size() != 2) throw ParamError(where + ": link_down: S takes at_s and nothing else");
+        if (s.hosts.link.empty()) {
+          throw ParamError(where + ": link_down needs the scenario's hosts: {ground, vehicle, link: INTERFACE}");
+        }
+        f.kind = "link_down";
+        f.link_down_s = number(faults[i], "link_down", where, 0.01, 60.0, 0.0);
+        s.faults.push_back(f);
+        continue;
+      }
       for (const char* kind : {"kill", "stop", "start", "restart", "swap"}) {
         if (faults[i][kind]) {
           if (!f.kind.empty()) throw ParamError(where + ": one of kill, stop, start, restart, swap per fault");
@@ -152,6 +168,23 @@ void read_faults(const YAML::Node& root, const std::string& path, Scenario& s) {
   }
 }
 
+// The hosts: map of the ground's and the vehicle's network namespaces and the link between them.
+void read_hosts(const YAML::Node& root, const std::string& path, Scenario& s) {
+  const YAML::Node h = root["hosts"];
+  if (!h.IsDefined() || h.IsNull()) return;
+  const std::string where = path + ": hosts";
+  only_keys(h, {"ground", "vehicle", "link"}, where);
+  s.hosts.ground = get<std::string>(h, "ground", where, "a network namespace name", "");
+  s.hosts.vehicle = get<std::string>(h, "vehicle", where, "a network namespace name", "");
+  s.hosts.link = get<std::string>(h, "link", where, "a network interface name", "");
+  for (const std::string* ns : {&s.hosts.ground, &s.hosts.vehicle}) {
+    if (ns->empty() || ns->find('/') != std::string::npos || *ns == "." || *ns == "..") {
+      throw ParamError(where + ": ground and vehicle must both name a network namespace (ip netns list); got '" +
+                       *ns + "'");
+    }
+  }
+}
+
 // The expect: map of metric paths to {min, max} or a value.
 void read_expectations(const YAML::Node& root, const std::string& path, Scenario& s) {
   if (const YAML::Node expect = root["expect"]; expect.IsDefined()) {
@@ -186,7 +219,7 @@ Scenario load_scenario(const std::string& path) {
   const YAML::Node root = params::load_yaml_file(path, "scenario");
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
-             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record"},
+             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record", "hosts"},
             path);
   Scenario s;
   s.path = path;
@@ -216,6 +249,7 @@ Scenario load_scenario(const std::string& path) {
     }
   }
 
+  read_hosts(root, path, s);
   read_components(root, path, s);
   read_faults(root, path, s);
   read_expectations(root, path, s);

@@ -17,15 +17,28 @@ struct ComponentSpec {
   bool start = true;                   // false: started only by a `start` fault
   std::string restart = "never";       // never | on-failure
   std::string transport = "shm";       // shm | udp: SWIFTLET_TRANSPORT of the process (udp for one a fault kills)
+  std::string host = "vehicle";        // ground | vehicle: the host of the scenario's hosts: it runs on
+};
+
+/// The scenario's hosts: the network namespaces that play the ground and the vehicle computer
+/// (docs/hosts.md). Empty: every process on the launcher's host.
+struct Hosts {
+  std::string ground;                  // namespace of the launcher, the recorder and the mock Motive server
+  std::string vehicle;                 // namespace of the onboard processes
+  std::string link;                    // the ground's end of the link between them (link_down faults); may be empty
+
+  bool split() const { return !ground.empty(); }
+  const std::string& netns_of(const std::string& host) const { return host == "ground" ? ground : vehicle; }
 };
 
 struct Fault {
   double at_s = 0.0;                   // s of sim time (lockstep) or wall time since the flight began (real time)
-  std::string kind;                    // kill | stop | start | restart | swap | set
+  std::string kind;                    // kill | stop | start | restart | swap | set | link_down
   std::string assignment;              // set: key=value for the component (its runtime parameter service)
   std::string component;
   std::string to;                      // swap: the component started to replace `component`
   double restart_after_s = -1.0;       // kill: start it again after this long; < 0: never
+  double link_down_s = 0.0;            // link_down: s the hosts' link stays down (component empty)
 };
 
 struct Expectation {
@@ -51,6 +64,7 @@ struct Scenario {
   double crash_speed_mps = 3.0;        // m/s, a ground contact faster than this is a crash
   double arena_min[3] = {-50, -50, -30};  // m, NED box the vehicle must stay in
   double arena_max[3] = {50, 50, 0.5};
+  Hosts hosts;
   std::vector<ComponentSpec> components;
   std::vector<Fault> faults;
   std::vector<Expectation> expect;
