@@ -206,10 +206,12 @@ swiftlet_domain_lock(scenario.realtime_natnet ${domain})
 
 # Ground and vehicle on two hosts (domain 226): tests/integration/hosts.sh makes two network
 # namespaces joined by a veth pair and flies a real-time rectangle lap with the NatNet hop
-# between them, then the same with the link down for 0.5 s; skipped (77) without root.
+# between them, then the same with the link down for 0.5 s and with a Fast DDS discovery server;
+# skipped (77) without root.
 add_test(NAME scenario.hosts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hosts.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_BINARY_DIR}/test-runs/hosts 226
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts.yaml
-    ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts-link-down.yaml)
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts-link-down.yaml
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts-discovery-server.yaml)
 set_tests_properties(scenario.hosts PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
   ENVIRONMENT ${swiftlet_no_gap})

@@ -255,6 +255,20 @@ TEST_F(Hosts, EachComponentRunsInItsHostsNamespaceOnUdp) {
   EXPECT_EQ(faulted.scenario.hosts.link, "swiftlet-g");
 }
 
+TEST_F(Hosts, ADiscoveryServerRunsOnTheGroundAndEveryProcessIsItsClient) {
+  if (discovery_server_executable().empty()) GTEST_SKIP() << "fastdds-tools is not installed";
+  make_namespaces();
+  const RunPlan p = plan_of("rectangle-hosts-discovery-server");
+  EXPECT_EQ(p.discovery_argv, (Args{ip_executable(), "netns", "exec", "swiftlet-ground", discovery_server_executable(),
+                                    "-i", "0", "-l", "10.77.0.1", "-p", "11811"}));
+  for (const auto& c : p.components) EXPECT_EQ(c.env.at("ROS_DISCOVERY_SERVER"), "10.77.0.1:11811") << c.spec.name;
+  EXPECT_TRUE(plan_of("rectangle-hosts").discovery_argv.empty());
+  const std::string bad = scenario("flightplan: flightplans/rectangle-lap.yaml\ndiscovery: server\n"
+                                   "discovery_server: 10.77.0.1\ncomponents: {plant: {}}\n");
+  EXPECT_EQ(refusal_of(bad), bad + ": key 'discovery_server': value '10.77.0.1' is not allowed; allowed: IPv4:PORT, "
+                                   "e.g. 10.77.0.1:11811");
+}
+
 TEST_F(Hosts, RefusesRunsThatCannotBeSplit) {
   const std::string shipped = deploy("scenarios/rectangle-hosts.yaml");
   EXPECT_EQ(refusal_of(shipped), shipped + ": hosts.ground: network namespace 'swiftlet-ground' does not exist (no " +

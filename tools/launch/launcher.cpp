@@ -376,6 +376,7 @@ int run_launch(const LaunchOptions& options) {
     const std::string out_dir = default_out_dir(s, options);
     const RunPlan plan = make_run_plan(std::move(s), options, domain, out_dir);
     if (plan.scenario.hosts.split()) enter_ground_host(plan);
+    if (plan.scenario.discovery == "server") ::setenv("ROS_DISCOVERY_SERVER", plan.scenario.discovery_server.c_str(), 1);
     return Launcher(plan, options).run();
   } catch (const params::ParamError& e) {
     std::cerr << "launch: " << e.what() << "\n";

@@ -258,6 +258,8 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
   // No shared memory across hosts: shared-memory locators of a peer in another namespace would
   // still be reachable through /dev/shm and bypass the link.
   if (!plan.compose) pc.env["SWIFTLET_TRANSPORT"] = s.hosts.split() ? "udp" : c.transport;
+  // Fast DDS makes every participant a client of the servers this names (no multicast SPDP).
+  if (!plan.compose && s.discovery == "server") pc.env["ROS_DISCOVERY_SERVER"] = s.discovery_server;
   return pc;
 }
 
@@ -266,6 +268,13 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
 std::string netns_dir() {
   const char* env = std::getenv("SWIFTLET_NETNS_DIR");
   return env && *env ? env : "/run/netns";
+}
+
+std::string discovery_server_executable() {
+  for (const char* p : {"/usr/bin/fast-discovery-server", "/usr/local/bin/fast-discovery-server"}) {
+    if (::access(p, X_OK) == 0) return p;
+  }
+  return {};
 }
 
 std::string ip_executable() {
@@ -328,6 +337,17 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
   plan.out_dir = fs::absolute(out_dir).lexically_normal().string();
   plan.logs_dir = plan.out_dir + "/logs";
   for (const auto& c : sc.components) plan.components.push_back(plan_component(c, plan, o));
+  if (sc.discovery == "server") {
+    if (discovery_server_executable().empty()) {
+      throw ParamError(sc.path + ": discovery: server needs Fast DDS's discovery server (fast-discovery-server); "
+                       "install fastdds-tools (deploy/debian-packages.txt)");
+    }
+    const std::string& ds = sc.discovery_server;
+    const auto colon = ds.rfind(':');
+    if (sc.hosts.split()) plan.discovery_argv = {ip_executable(), "netns", "exec", sc.hosts.ground};
+    plan.discovery_argv.insert(plan.discovery_argv.end(), {discovery_server_executable(), "-i", "0", "-l",
+                                                           ds.substr(0, colon), "-p", ds.substr(colon + 1)});
+  }
   return plan;
 }
 

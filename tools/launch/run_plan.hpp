@@ -59,6 +59,9 @@ struct RunPlan {
   /// Every component of the scenario, in start order (scenario order, the recorder last unless
   /// the scenario names one); those with spec.start false wait for a fault.
   std::vector<PlannedComponent> components;
+  /// discovery: server: the Fast DDS discovery server's command line (on the ground host),
+  /// started before the components; empty with multicast discovery.
+  std::vector<std::string> discovery_argv;
 
   const PlannedComponent* find(const std::string& name) const;
   /// The value a component is given for a dotted key (its parameter file, then the scenario's
@@ -72,6 +75,9 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
 
 /// Where the network namespaces of ip netns live: SWIFTLET_NETNS_DIR (for tests), else /run/netns.
 std::string netns_dir();
+/// Fast DDS's discovery server (fast-discovery-server of fastdds-tools, which `fastdds discovery`
+/// runs), or "" when it is not installed.
+std::string discovery_server_executable();
 /// The ip tool of iproute2 (an absolute path, for execv), or "" when it is not installed.
 std::string ip_executable();
 

@@ -79,6 +79,12 @@ void RunSupervisor::detach() {
 }
 
 void RunSupervisor::start_all() {
+  // Clients ping the server until it answers, so the components need not wait for it.
+  if (!plan_.discovery_argv.empty()) {
+    discovery_server_ = std::make_unique<ChildProcess>(plan_.discovery_argv, std::map<std::string, std::string>{},
+                                                       plan_.logs_dir + "/discovery-server.out");
+    events_.add("discovery", "Fast DDS discovery server on " + plan_.scenario.discovery_server);
+  }
   for (const auto& c : plan_.components) {
     if (c.spec.start) start(c);
   }
@@ -330,6 +336,8 @@ void RunSupervisor::end_all() {
     ch->remove_segments(st);
     ch->reset();
   }
+  if (discovery_server_) discovery_server_->terminate(std::chrono::milliseconds(3000));
+  discovery_server_.reset();
 }
 
 std::string RunSupervisor::failed_log() const {

@@ -79,6 +79,7 @@ class RunSupervisor {
 
   mutable std::mutex mutex_;  // children_, failed_log_
   std::vector<std::unique_ptr<Child>> children_;
+  std::unique_ptr<ChildProcess> discovery_server_;  // discovery: server; ended after the components
   std::string failed_log_;
   int next_participant_id_ = 1;  // the launcher is 0
   std::size_t next_fault_ = 0;

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -219,7 +220,8 @@ Scenario load_scenario(const std::string& path) {
   const YAML::Node root = params::load_yaml_file(path, "scenario");
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
-             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record", "hosts"},
+             "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record", "hosts", "discovery",
+             "discovery_server"},
             path);
   Scenario s;
   s.path = path;
@@ -250,6 +252,17 @@ Scenario load_scenario(const std::string& path) {
   }
 
   read_hosts(root, path, s);
+  s.discovery = choice(root, "discovery", path, {"multicast", "server"}, s.discovery);
+  s.discovery_server = get<std::string>(root, "discovery_server", path, "IPv4:PORT", s.discovery_server);
+  {
+    unsigned a = 0, b = 0, c = 0, d = 0, port = 0;
+    char end = 0;
+    if (std::sscanf(s.discovery_server.c_str(), "%u.%u.%u.%u:%u%c", &a, &b, &c, &d, &port, &end) != 5 || a > 255 ||
+        b > 255 || c > 255 || d > 255 || port < 1 || port > 65535) {
+      throw ParamError(path + ": key 'discovery_server': value '" + s.discovery_server +
+                       "' is not allowed; allowed: IPv4:PORT, e.g. 10.77.0.1:11811");
+    }
+  }
   read_components(root, path, s);
   read_faults(root, path, s);
   read_expectations(root, path, s);

@@ -65,6 +65,8 @@ struct Scenario {
   double arena_min[3] = {-50, -50, -30};  // m, NED box the vehicle must stay in
   double arena_max[3] = {50, 50, 0.5};
   Hosts hosts;
+  std::string discovery = "multicast";  // multicast (Fast DDS's SPDP) | server: a Fast DDS discovery server
+  std::string discovery_server = "127.0.0.1:11811";  // server: IPv4:port it listens on (on the ground host)
   std::vector<ComponentSpec> components;
   std::vector<Fault> faults;
   std::vector<Expectation> expect;
