@@ -122,7 +122,9 @@ void read_faults(const YAML::Node& root, const std::string& path, Scenario& s) {
       Fault f;
       f.at_s = number(faults[i], "at_s", where, 0.0, 86400.0, 0.0);
       if (faults[i]["link_down"]) {
-        if (faults[i].size() != 2) throw ParamError(where + ": link_down: S takes at_s and nothing else");
+        if (faults[i].size() != (faults[i]["at_s"] ? 2u : 1u)) {
+          throw ParamError(where + ": link_down: S takes at_s and nothing else");
+        }
         if (s.hosts.link.empty()) {
           throw ParamError(where + ": link_down needs the scenario's hosts: {ground, vehicle, link: INTERFACE}");
         }
