@@ -79,11 +79,13 @@ class RunSupervisor {
 
   mutable std::mutex mutex_;  // children_, failed_log_
   std::vector<std::unique_ptr<Child>> children_;
+  std::unique_ptr<ChildProcess> discovery_server_;  // discovery: server; ended after the components
   std::string failed_log_;
   int next_participant_id_ = 1;  // the launcher is 0
   std::size_t next_fault_ = 0;
   std::vector<std::pair<std::int64_t, const PlannedComponent*>> pending_restarts_;  // (ns, component)
   std::vector<PendingStop> pending_stops_;  // real-time swaps waiting for the replacement
+  std::vector<std::int64_t> pending_link_ups_;  // ns at which a link_down fault's link comes up
   std::atomic<bool> finished_{false};
   std::thread watchdog_;
 };
