@@ -187,7 +187,6 @@ add_test(NAME integration.sweep.jobs_emit_collect
     ${CMAKE_BINARY_DIR}/test-runs/sweep-jobs 215)
 set_tests_properties(integration.sweep.jobs_emit_collect PROPERTIES LABELS integration TIMEOUT 600)
 
-swiftlet_flights_without_gap()
 
 # The NatNet path as processes on loopback unicast: mock Motive server (mocap, output: natnet)
 # -> the NatNet ingest -> mocap/pose, and garbage on the data port (domain 225, UDP 6510-6511).
@@ -213,5 +212,7 @@ add_test(NAME scenario.hosts
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts.yaml
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts-link-down.yaml
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle-hosts-discovery-server.yaml)
-set_tests_properties(scenario.hosts PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
-  ENVIRONMENT ${swiftlet_no_gap})
+set_tests_properties(scenario.hosts PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# Last, so that every flight of this folder leaves out the time-optimal gap.
+swiftlet_flights_without_gap()
