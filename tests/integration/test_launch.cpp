@@ -62,6 +62,18 @@ std::vector<pid_t> processes_on_domain(int domain, pid_t except = -1) {
   return out;
 }
 
+// The component executables (swiftlet_<name>) on the domain. Not any process: a child the
+// launcher spawns (gnuplot, by posix_spawnp's walk along PATH) shows the launcher's command line
+// until its exec succeeds.
+std::vector<pid_t> components_on_domain(int domain) {
+  std::vector<pid_t> out;
+  for (pid_t pid : processes_on_domain(domain)) {
+    const std::string cmdline = read_proc("/proc/" + std::to_string(pid) + "/cmdline");
+    if (fs::path(cmdline.substr(0, cmdline.find('\0'))).filename().string().rfind("swiftlet_", 0) == 0) out.push_back(pid);
+  }
+  return out;
+}
+
 pid_t find_component(int domain, const std::string& executable) {
   for (pid_t pid : processes_on_domain(domain)) {
     const std::string cmdline = read_proc("/proc/" + std::to_string(pid) + "/cmdline");
@@ -207,7 +219,7 @@ TEST(Launch, ComposedRunIsOneProcessAndStopsAndStartsComponents) {
   bool only_the_launcher = true;
   ASSERT_TRUE(wait_for(
       [&] {
-        only_the_launcher = only_the_launcher && processes_on_domain(62, p.pid()).empty();
+        only_the_launcher = only_the_launcher && components_on_domain(62).empty();
         return p.poll().has_value();
       },
       120s));

@@ -138,10 +138,10 @@ TEST(Export, HeadersAndRowsOfEveryType) {
             "w_WB_B_ff_2,source,writer,strength");
   EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").rows[0]), "41,2,0,0,0,1,0,0,0,0,-inf,0,0,bangbang,,0");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").header),
-            "recv_ns,stamp_ns,seq,origin_ns,controller,writer,mode,plan_id,waypoint_index,lap,flightplan_done,saturated_axis,"
+            "recv_ns,stamp_ns,seq,origin_ns,controller,writer,estimate_writer,mode,plan_id,waypoint_index,lap,flightplan_done,saturated_axis,"
             "switch_time_s,arrival_time_s,saturation_angle_rad,lateral_angle_rad,evaluations,reason");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").rows[0]),
-            "51,0,0,0,bangbang-comp,,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind");
+            "51,0,0,0,bangbang-comp,,,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind");
   EXPECT_EQ(joined(table(t, "attitude_motor_command.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,rotor_speed_radps_0,rotor_speed_radps_1,rotor_speed_radps_2,"
             "rotor_speed_radps_3,failsafe,setpoint_writer");
