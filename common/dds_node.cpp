@@ -78,16 +78,12 @@ bool udp_only() {
   return udp;
 }
 
-// Participants of one process (`launch --compose` runs every component on a thread of its own)
-// are created and deleted one at a time. Fast DDS 2.9 reads the user name with getpwuid(),
-// whose result is static storage: ThreadSanitizer showed one thread's strlen() of it while
-// another's getpwuid() rewrote it.
-std::mutex& participant_lifecycle_mutex() {
+}  // namespace
+
+std::mutex& dds_lifecycle_mutex() {
   static std::mutex mutex;
   return mutex;
 }
-
-}  // namespace
 
 Node::Node(NodeOptions options) : options_(std::move(options)) {
   if (options_.domain_id < 0 || options_.domain_id > 232) {
@@ -112,7 +108,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
     pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   }
   {
-    std::lock_guard lifecycle(participant_lifecycle_mutex());
+    std::lock_guard lifecycle(dds_lifecycle_mutex());
     participant_ = factory->create_participant(options_.domain_id, pqos);
   }
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
@@ -126,7 +122,7 @@ Node::~Node() {
   if (!participant_) return;
   // Writers and readers are owned by Publisher/Subscriber objects, which components destroy
   // before the node; whatever is left goes here.
-  std::lock_guard lifecycle(participant_lifecycle_mutex());
+  std::lock_guard lifecycle(dds_lifecycle_mutex());
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
@@ -164,6 +160,7 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
   }
   if (strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*strength);
   if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
+  std::lock_guard lifecycle(dds_lifecycle_mutex());
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
   if (!w) throw DdsError("cannot create a writer on '" + topic->get_name() + "' with profile '" + profile + "'");
   return w;
@@ -185,6 +182,7 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
                        ? static_cast<std::uint64_t>(qos.history().depth)
                        : 0;
   if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
+  std::lock_guard lifecycle(dds_lifecycle_mutex());
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;

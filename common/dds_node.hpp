@@ -205,6 +205,14 @@ class Node {
   std::map<const void*, int> waiting_for_;              // guarded by arrival_mutex_: waits per `only` source
 };
 
+/// Held while a participant, reader or writer of this process is created or deleted: with
+/// `launch --compose` every component does so on a thread of its own, and Fast DDS 2.9 is not safe
+/// for that. ThreadSanitizer saw, on a composed flight, getpwuid()'s static buffer read by one
+/// create_participant while another rewrote it, and a topic's payload pool (shared by the
+/// participants of a process) freed by one component's reader deletion while another's writer
+/// deletion had it locked.
+std::mutex& dds_lifecycle_mutex();
+
 /// Writes samples of T; counts what it published (the lockstep protocol reads the count).
 template <class T>
 class Publisher final : public CountedWriter {
@@ -213,6 +221,7 @@ class Publisher final : public CountedWriter {
   Publisher& operator=(const Publisher&) = delete;
   ~Publisher() override {
     node_.remove(this);
+    std::lock_guard lifecycle(dds_lifecycle_mutex());
     if (writer_) owner_->delete_datawriter(writer_);
   }
 
@@ -262,6 +271,7 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   ~Subscriber() override {
     node_.remove(static_cast<GatedReader*>(this));
     if (reader_) {
+      std::lock_guard lifecycle(dds_lifecycle_mutex());
       reader_->set_listener(nullptr);
       subscriber_->delete_datareader(reader_);
     }
