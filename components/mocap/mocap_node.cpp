@@ -111,11 +111,7 @@ class MocapNode {
   std::string set_params(const MocapNodeParams& p) {
     if (p.loop_rate_hz != p_.loop_rate_hz) return "loop_rate_hz applies at start-up only";
     if (p.output != p_.output) return "output applies at start-up only";
-    if (p.natnet.destination != p_.natnet.destination || p.natnet.data_port != p_.natnet.data_port ||
-        p.natnet.command_port != p_.natnet.command_port || p.natnet.local_address != p_.natnet.local_address ||
-        p.natnet.version != p_.natnet.version || p.natnet.multicast_ttl != p_.natnet.multicast_ttl) {
-      return "the natnet group applies at start-up only";
-    }
+    if (!(p.natnet == p_.natnet)) return "the natnet group applies at start-up only";
     p_ = p;
     source_.set_params(p.mocap);
     ctx_.log->info("mocap now at {} Hz, latency {} s + [0, {}] s, dropout {}", p.mocap.rate_hz, p.mocap.latency_s,

@@ -60,6 +60,8 @@ struct NatNetServerParams {
   std::string version = "4.1";             // NatNet version of the frames and the server info
   std::uint32_t multicast_ttl = 1;         // -, hops of multicast frames
 
+  bool operator==(const NatNetServerParams&) const = default;
+
   template <class V>
   void visit(V& v) {
     v.text("destination", destination, "IPv4 address the frames are sent to (a host, or a multicast group)");

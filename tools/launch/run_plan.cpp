@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <initializer_list>
 #include <ctime>
 #include <filesystem>
 
@@ -270,19 +271,23 @@ std::string netns_dir() {
   return env && *env ? env : "/run/netns";
 }
 
-std::string discovery_server_executable() {
-  for (const char* p : {"/usr/bin/fast-discovery-server", "/usr/local/bin/fast-discovery-server"}) {
+namespace {
+
+// The first of these paths that is an executable, or "".
+std::string first_executable(std::initializer_list<const char*> paths) {
+  for (const char* p : paths) {
     if (::access(p, X_OK) == 0) return p;
   }
   return {};
 }
 
-std::string ip_executable() {
-  for (const char* p : {"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}) {
-    if (::access(p, X_OK) == 0) return p;
-  }
-  return {};
+}  // namespace
+
+std::string discovery_server_executable() {
+  return first_executable({"/usr/bin/fast-discovery-server", "/usr/local/bin/fast-discovery-server"});
 }
+
+std::string ip_executable() { return first_executable({"/usr/sbin/ip", "/sbin/ip", "/usr/bin/ip", "/bin/ip"}); }
 
 const ExecutableRole* role_of(const std::string& executable) {
   for (const ExecutableRole& r : kRoles) {

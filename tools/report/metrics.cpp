@@ -378,11 +378,11 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
                  : run.status.empty()    ? "no guidance/status in the recording"
                                          : "";
   const auto owners = owner_changes(run);
+  const StatusList status = owned_status(run, owners);
 
   if (!run.flightplans.empty() && !run.truth.empty()) {
     const msg::Flightplan& plan = run.flightplans.front();
     m["plan"] = {{"laps", plan.laps()}, {"loop_start", plan.loop_start()}, {"waypoints", plan.waypoints().size()}};
-    const StatusList status = owned_status(run, owners);
     const auto starts = leg_starts(status, plan.plan_id());
     const auto done = done_time(status, plan.plan_id());
     for (std::size_t i = 0; i < starts.size(); ++i) {
@@ -394,7 +394,7 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
   }
 
   m["handovers"] = handover_metrics(run, owners);
-  m["estimate_handovers"] = estimate_handover_metrics(run, owned_status(run, owners));
+  m["estimate_handovers"] = estimate_handover_metrics(run, status);
   m["topics"] = topic_metrics(run);
   m["e2e_latency_us"] = e2e_latency(run);
   m["max_touchdown_speed_mps"] = max_touchdown_speed(run);
