@@ -65,10 +65,13 @@ class MotiveServer {
     }
   }
 
-  /// Sends the frame of sample s; false when the kernel refused it.
-  bool send(const PoseSample& s, std::int64_t now_ns) {
+  /// Sends the frame of sample s; false when the kernel refused it. Its transmit ticks are read
+  /// off the system clock at the send itself, as Motive's are, so that an ingest sharing the
+  /// clock (natnet.server_clock: system) measures the hop alone. Real time only (see set-up).
+  bool send(const PoseSample& s) {
     if (epoch_ns_ < 0) epoch_ns_ = s.stamp_ns;
-    return data_->send_to(destination_, natnet::write_frame(motive_frame(s, epoch_ns_, now_ns), version_));
+    const natnet::Frame frame = motive_frame(s, epoch_ns_, system_ns());
+    return data_->send_to(destination_, natnet::write_frame(frame, version_));
   }
 
   const natnet::Endpoint& destination() const { return destination_; }
@@ -151,7 +154,7 @@ class MocapNode {
       ++window_published_;
       if (!s.tracked) ++window_untracked_;
       if (server_) {
-        if (!server_->send(s, now_ns)) ctx_.node.drops().add(topics::kMocapPose, "send-failed");
+        if (!server_->send(s)) ctx_.node.drops().add(topics::kMocapPose, "send-failed");
         continue;
       }
       msg::MocapPose m;

@@ -3,6 +3,7 @@
 #include "components/natnet/optitrack_frame.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 namespace swiftlet::natnet {
 
@@ -82,6 +83,12 @@ IngestResult NatNetIngest::on_frame(const std::uint8_t* data, std::size_t size, 
   IngestPose pose;
   pose.receive_ns = receive_ns;
   pose.stamp_ns = sample_time_ns(frame_.suffix, receive_ns);
+  if (const auto sent = system_clock_ns(frame_.suffix.transmit_ticks, receive_ns)) {
+    if (const auto exposed = system_clock_ns(frame_.suffix.mid_exposure_ticks, receive_ns)) {
+      pose.stamp_ns = *exposed;
+      pose.sent_ns = *sent;
+    }
+  }
   pose.rigid_body_id = params_.rigid_body_id;
   pose.frame_number = frame_.frame_number;
   pose.p_WB = optitrack_to_ned(Eigen::Vector3d(double(body->x), double(body->y), double(body->z)));
@@ -106,6 +113,22 @@ std::int64_t NatNetIngest::sample_time_ns(const FrameSuffix& s, std::int64_t rec
   if (!have_offset_ || offset < offset_ns_) offset_ns_ = offset;
   have_offset_ = true;
   return t_ns + offset_ns_;
+}
+
+// With natnet.server_clock: system, a tick count as ns of this host's system clock, when it is
+// plausible: not after the receive time and less than kMaxServerLatencyS before it.
+std::optional<std::int64_t> NatNetIngest::system_clock_ns(std::uint64_t ticks, std::int64_t receive_ns) const {
+  const std::uint64_t clock_hz = server_ ? server_->clock_hz : 0;
+  // Above 10 GHz the remainder's product below could overflow; no server ticks that fast.
+  if (params_.server_clock != "system" || clock_hz == 0 || clock_hz > 10'000'000'000ULL || ticks == 0) {
+    return std::nullopt;
+  }
+  // In integers: ns since 1970 need 61 bits, more than a double carries.
+  const std::uint64_t t_ns = ticks / clock_hz * 1'000'000'000ULL + ticks % clock_hz * 1'000'000'000ULL / clock_hz;
+  if (t_ns > std::uint64_t(INT64_MAX)) return std::nullopt;
+  const double age_s = double(receive_ns - std::int64_t(t_ns)) * 1e-9;
+  if (!(age_s >= 0.0 && age_s < kMaxServerLatencyS)) return std::nullopt;
+  return std::int64_t(t_ns);
 }
 
 }  // namespace swiftlet::natnet

@@ -20,6 +20,7 @@ namespace swiftlet::natnet {
 struct IngestPose {
   std::int64_t stamp_ns = 0;                                // ns, sample time (receive clock)
   std::int64_t receive_ns = 0;                              // ns, when the datagram was read
+  std::int64_t sent_ns = 0;                                 // ns, when the server sent it (server_clock: system); 0 unknown
   std::uint32_t rigid_body_id = 0;                          // -, Motive's Streaming ID
   std::int32_t frame_number = 0;                            // -, Motive's frame number
   Eigen::Vector3d p_WB{Eigen::Vector3d::Zero()};            // m, NED
@@ -54,6 +55,7 @@ class NatNetIngest {
  private:
   IngestResult on_frame(const std::uint8_t* data, std::size_t size, std::int64_t receive_ns);
   std::int64_t sample_time_ns(const FrameSuffix& s, std::int64_t receive_ns);
+  std::optional<std::int64_t> system_clock_ns(std::uint64_t ticks, std::int64_t receive_ns) const;
 
   NatNetParams params_;
   std::optional<Version> version_;

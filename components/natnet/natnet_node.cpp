@@ -120,6 +120,7 @@ class NatNetNode {
     m.p_WB(to_array(pose.p_WB));
     m.q_WB(to_array(pose.q_WB));
     m.tracked(true);
+    m.sent_ns(static_cast<std::uint64_t>(pose.sent_ns));
     pose_pub_->publish(m);
     ++window_published_;
     last_pose_ns_ = pose.receive_ns;

@@ -29,6 +29,10 @@ struct NatNetParams {
   std::string version = "from-server";             // NatNet version of the frames, or "from-server"
   double connect_retry_s = 1.0;                    // s, connect resent until the server answers
   double keep_alive_s = 1.0;                       // s, unicast keep-alive period
+  // "own": the server's tick clock is its own (Motive's); "system": its ticks count this host's
+  // system clock (swiftlet's mock server on this machine, or a server synchronised to it), so
+  // the sample time is the mid-exposure tick itself and the network hop can be measured.
+  std::string server_clock = "own";
 
   template <class V>
   void visit(V& v) {
@@ -45,6 +49,8 @@ struct NatNetParams {
              "NatNet version of the frames; from-server: ask the server (connect handshake)");
     v.number("connect_retry_s", connect_retry_s, 0.05, 60.0, "s, period of connect requests until the server answers");
     v.number("keep_alive_s", keep_alive_s, 0.05, 60.0, "s, period of keep-alive messages in unicast");
+    v.choice("server_clock", server_clock, {"own", "system"},
+             "the server's tick clock: own (Motive's), or system (this host's system clock, e.g. the mock server)");
   }
 
   /// Cross-field checks (addresses): "" when valid.

@@ -14,3 +14,4 @@ natnet:
   version: from-server        # NatNet version of the frames: from-server (connect handshake), 3.0, 3.1, 4.0, 4.1
   connect_retry_s: 1.0        # s, connect requests repeat until the server answers
   keep_alive_s: 1.0           # s, keep-alive period in unicast
+  server_clock: own           # own (Motive's clock) or system (ticks are this host's system clock in ns: the mock server)

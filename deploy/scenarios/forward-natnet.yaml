@@ -18,10 +18,12 @@ components:
   natnet:
     params: params/natnet.yaml
     set: {natnet.connection: unicast, natnet.server_address: 127.0.0.1, natnet.local_address: 127.0.0.1,
-          natnet.command_port: 6520, natnet.data_port: 6521, natnet.connect_retry_s: 0.2}
+          natnet.command_port: 6520, natnet.data_port: 6521, natnet.connect_retry_s: 0.2,
+          natnet.server_clock: system}
   estimator: {params: params/estimator.yaml}
   guidance: {params: params/guidance_indoor.yaml}
   attitude: {}
 expect:
   outcome: completed
+  natnet_hop_us.p50: {min: 1, max: 20000}
   legs[1].min_distance_m: {max: 0.15}

@@ -21,7 +21,8 @@ components:
   natnet:
     params: params/natnet.yaml
     set: {natnet.connection: unicast, natnet.server_address: 10.77.0.1, natnet.local_address: 10.77.0.2,
-          natnet.command_port: 6540, natnet.data_port: 6541, natnet.connect_retry_s: 0.2}
+          natnet.command_port: 6540, natnet.data_port: 6541, natnet.connect_retry_s: 0.2,
+          natnet.server_clock: system}
   estimator: {params: params/estimator.yaml}
   guidance: {params: params/guidance_indoor.yaml}
   attitude: {}

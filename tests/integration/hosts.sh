@@ -51,6 +51,10 @@ for scenario in "$@"; do
   check "$name: outcome completed" metric "$run" "m['outcome'] == 'completed'"
   check "$name: NatNet poses reached the vehicle's estimator" metric "$run" "m['topics']['mocap/pose']['count'] > 100"
   check "$name: motor commands with a mocap origin (e2e latency)" metric "$run" "(m['e2e_latency_us'] or {}).get('p50', 0) > 0"
+  # The veth hop, from the ground's send of a NatNet frame to the vehicle's mocap/pose: the two
+  # namespaces share this machine's clock (natnet.server_clock: system).
+  check "$name: the NatNet hop's latency (natnet_hop_us) was measured" metric "$run" \
+    "0 < (m['natnet_hop_us'] or {}).get('p50', 0) < (m['e2e_latency_us'] or {}).get('p50', 0)"
   if grep -q "^discovery: server" "$scenario"; then
     # Clients of the server send no multicast discovery: the run depends on the server.
     check "$name: the discovery server ran" grep -q "Server is running" "$run/logs/discovery-server.out"

@@ -91,6 +91,42 @@ TEST(NatNetIngest, SampleTimeTakesMotivesLatencyOff) {
   EXPECT_EQ(r.pose->receive_ns, 10 * kS);
 }
 
+TEST(NatNetIngest, OnTheSystemClockTheSampleTimeIsTheExposureAndTheSendIsKept) {
+  NatNetParams p = params();
+  p.server_clock = "system";
+  NatNetIngest ingest(p);
+  ingest.on_datagram(server_info(Version{4, 1}, 1'000'000'000), 0);  // ns ticks, as the mock's
+  // Ticks of 2026 in ns since 1970 need 61 bits: a double would round them by 256 ns.
+  const std::int64_t exposed_ns = 1'797'000'000'123'456'789;
+  Frame f = frame(1.0, {body(1, Eigen::Vector3d(0, 1, 0), Eigen::Quaterniond::Identity())});
+  f.suffix.mid_exposure_ticks = std::uint64_t(exposed_ns);
+  f.suffix.transmit_ticks = std::uint64_t(exposed_ns + 4'000'001);  // 4 ms in the server
+  const IngestResult r = ingest.on_datagram(write_frame(f, Version{4, 1}), exposed_ns + 4'250'003);
+  ASSERT_TRUE(r.pose) << r.drop;
+  EXPECT_EQ(r.pose->stamp_ns, exposed_ns);
+  EXPECT_EQ(r.pose->sent_ns, exposed_ns + 4'000'001);
+
+  // Ticks that put the send after the receive, or a second before it, are not this host's
+  // clock: the own-clock stamp, and no send time.
+  f.suffix.timestamp_s = 2.0;
+  f.suffix.transmit_ticks = std::uint64_t(exposed_ns + 10 * kS);
+  f.suffix.mid_exposure_ticks = std::uint64_t(exposed_ns + 10 * kS - 4'000'000);
+  const IngestResult ahead = ingest.on_datagram(write_frame(f, Version{4, 1}), exposed_ns + 5 * kS);
+  ASSERT_TRUE(ahead.pose) << ahead.drop;
+  EXPECT_EQ(ahead.pose->sent_ns, 0);
+  EXPECT_EQ(ahead.pose->stamp_ns, exposed_ns + 5 * kS - 4'000'000);
+
+  // With the server's own clock (the default) the same frame has no send time either.
+  NatNetIngest own(params());
+  own.on_datagram(server_info(Version{4, 1}, 1'000'000'000), 0);
+  f.suffix.transmit_ticks = std::uint64_t(exposed_ns + 4'000'001);
+  f.suffix.mid_exposure_ticks = std::uint64_t(exposed_ns);
+  const IngestResult o = own.on_datagram(write_frame(f, Version{4, 1}), exposed_ns + 4'250'003);
+  ASSERT_TRUE(o.pose) << o.drop;
+  EXPECT_EQ(o.pose->sent_ns, 0);
+  EXPECT_EQ(o.pose->stamp_ns, exposed_ns + 250'002);
+}
+
 TEST(NatNetIngest, WithoutAClockTheTimestampIsAnchoredByTheLeastDelayedFrame) {
   NatNetIngest ingest(params());
   ingest.on_datagram(server_info(Version{4, 0}, 0), 0);

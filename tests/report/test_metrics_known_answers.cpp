@@ -241,5 +241,25 @@ TEST(EndToEndLatency, FromTheMocapOriginToTheMotorCommandReceipt) {
   EXPECT_TRUE(compute_metrics(run)["e2e_latency_us"].is_null());
 }
 
+TEST(NatNetHopLatency, FromTheServersSendToThePosePublication) {
+  RunData run = handover_flight();
+  // 100 poses sent 1..100 us before their publication: p50 50, p99 99, max 100. Poses without a
+  // send time (the direct mocap path, a server with a clock of its own) do not count.
+  for (int i = 0; i < 100; ++i) {
+    const std::int64_t published = 6000 * kMs + i * 8 * kMs;
+    msg::MocapPose p;
+    p.sent_ns(static_cast<std::uint64_t>(published - (i + 1) * 1000));
+    run.mocap.push_back({published - 2 * kMs, published + 50'000, p, published});
+  }
+  run.mocap.push_back({7000 * kMs, 7000 * kMs, msg::MocapPose{}, 7000 * kMs + 900 * kMs});
+  const json h = compute_metrics(run)["natnet_hop_us"];
+  ASSERT_TRUE(h.is_object()) << h.dump();
+  EXPECT_NEAR(h["p50"].get<double>(), 50.0, 1e-9);
+  EXPECT_NEAR(h["p99"].get<double>(), 99.0, 1e-9);
+  EXPECT_NEAR(h["max"].get<double>(), 100.0, 1e-9);
+  run.meta["mode"] = "lockstep";
+  EXPECT_TRUE(compute_metrics(run)["natnet_hop_us"].is_null());
+}
+
 }  // namespace
 }  // namespace swiftlet::report

@@ -357,6 +357,20 @@ json e2e_latency(const RunData& run) {
   return percentiles(e2e);
 }
 
+// us from the mocap server's send of a NatNet frame to the publication of its mocap/pose, in
+// real-time runs whose ingest shares the server's clock (MocapPose.sent_ns set).
+json natnet_hop_latency(const RunData& run) {
+  std::vector<double> hop;
+  if (!run.lockstep()) {
+    for (const auto& s : run.mocap) {
+      if (s.msg.sent_ns() > 0 && s.source_ns > 0) {
+        hop.push_back(double(s.source_ns - static_cast<std::int64_t>(s.msg.sent_ns())) * 1e-3);
+      }
+    }
+  }
+  return percentiles(hop);
+}
+
 double max_touchdown_speed(const RunData& run) {
   double max_touchdown = 0.0;
   for (const auto& s : run.truth) {
@@ -397,6 +411,7 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
   m["estimate_handovers"] = estimate_handover_metrics(run, status);
   m["topics"] = topic_metrics(run);
   m["e2e_latency_us"] = e2e_latency(run);
+  m["natnet_hop_us"] = natnet_hop_latency(run);
   m["max_touchdown_speed_mps"] = max_touchdown_speed(run);
   m["final_position_m"] = run.truth.empty() ? json(nullptr) : json(run.truth.back().msg.p_WB());
   return m;

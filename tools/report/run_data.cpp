@@ -15,7 +15,7 @@ template <class T>
 void read_topic(const recorder::Recording& rec, const std::string& topic, std::vector<Stamped<T>>& out,
                 std::uint64_t& bad) {
   rec.for_each(topic, [&](const recorder::RawSample& r) {
-    Stamped<T> s{r.stamp_ns, r.recv_ns, T{}};
+    Stamped<T> s{r.stamp_ns, r.recv_ns, T{}, r.source_ns};
     if (deserialize(r.data, s.msg)) {
       out.push_back(std::move(s));
     } else {
@@ -35,6 +35,7 @@ RunData load_run(const recorder::Recording& rec, std::uint64_t* undecodable) {
   read_topic(rec, topics::kAttitudeSetpoint, d.setpoints, bad);
   read_topic(rec, topics::kState, d.estimates, bad);
   read_topic(rec, topics::kMotorCommand, d.motors, bad);
+  read_topic(rec, topics::kMocapPose, d.mocap, bad);
   rec.for_each(topics::kFlightplan, [&](const recorder::RawSample& r) {
     msg::Flightplan p;
     if (deserialize(r.data, p)) {

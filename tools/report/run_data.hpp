@@ -19,6 +19,7 @@ struct Stamped {
   std::int64_t stamp_ns;
   std::int64_t recv_ns;
   T msg;
+  std::int64_t source_ns = 0;  // ns, the writer's system clock at write(); 0 unknown
 };
 
 struct RunData {
@@ -29,6 +30,7 @@ struct RunData {
   std::vector<Stamped<msg::AttitudeSetpoint>> setpoints;
   std::vector<Stamped<msg::StateEstimate>> estimates;
   std::vector<Stamped<msg::MotorCommand>> motors;
+  std::vector<Stamped<msg::MocapPose>> mocap;
   std::vector<msg::Flightplan> flightplans;
   /// Per topic, (seq, stamp_ns, recv_ns) of every sample.
   struct SampleInfo {
