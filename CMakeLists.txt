@@ -5,6 +5,7 @@ option(SWIFTLET_TESTS "Build the unit and integration tests" ON)
 option(SWIFTLET_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(SWIFTLET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SWIFTLET_SANITIZE_THREAD "Build with ThreadSanitizer (./swiftlet sanitize thread)" OFF)
+option(SWIFTLET_COVERAGE "Build with gcov line coverage (./swiftlet coverage)" OFF)
 option(SWIFTLET_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -35,6 +36,16 @@ if(SWIFTLET_SANITIZE_THREAD)
   endif()
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+endif()
+if(SWIFTLET_COVERAGE)
+  if(SWIFTLET_SANITIZE OR SWIFTLET_SANITIZE_THREAD)
+    message(FATAL_ERROR "SWIFTLET_COVERAGE and the sanitizers exclude each other: use two build trees")
+  endif()
+  # -O1: -O2 folds lines into each other and the counts stop matching the source; -O0 makes the
+  # lockstep and real-time flights of the suite too slow for their margins. Atomic counters:
+  # the components count from several threads.
+  add_compile_options(--coverage -O1 -fprofile-update=atomic)
+  add_link_options(--coverage)
 endif()
 
 # Warnings apply to our own targets only; generated IDL code is built without them.

@@ -64,3 +64,8 @@ add_subdirectory(schema)
 # ./swiftlet's install step against stand-ins for dpkg-query, apt-get, apt-cache, id and sudo.
 add_test(NAME install.stand_ins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_SOURCE_DIR}/swiftlet)
 set_tests_properties(install.stand_ins PROPERTIES LABELS unit TIMEOUT 60)
+
+# ./swiftlet coverage's per-folder table from a gcovr summary with known counts.
+add_test(NAME coverage.folders COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coverage/test_folders.sh
+         ${CMAKE_CURRENT_SOURCE_DIR}/coverage/folders.py)
+set_tests_properties(coverage.folders PROPERTIES LABELS unit TIMEOUT 60)
