@@ -179,6 +179,15 @@ add_test(NAME integration.verbs.fit_transition_from_recording
 set_tests_properties(integration.verbs.fit_transition_from_recording PROPERTIES LABELS integration TIMEOUT 300)
 swiftlet_domain_lock(integration.verbs.fit_transition_from_recording ${domain})
 
+# The default demo's comparison (bang-bang, then PID, in real time, and their table) on the short
+# forward scenario instead of the rectangle. A pool domain; real-time flights run alone.
+swiftlet_pool_domain(domain)
+add_test(NAME integration.verbs.demo_comparison
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/demo ${domain})
+set_tests_properties(integration.verbs.demo_comparison PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
+swiftlet_domain_lock(integration.verbs.demo_comparison ${domain})
+
 # sweep --jobs 1 and 2 give the same table; --emit's job list run by GNU parallel and --collect
 # give it too; the Slurm script is valid and runs each task's line (domains 215-219: above the
 # ephemeral port range, unlike 101-214).
