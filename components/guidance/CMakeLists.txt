@@ -18,4 +18,10 @@ target_link_libraries(swiftlet_mission PUBLIC swiftlet_params Eigen3::Eigen swif
 add_library(swiftlet_guidance_supervisor STATIC supervisor.cpp)
 target_link_libraries(swiftlet_guidance_supervisor PUBLIC swiftlet_guidance swiftlet_mission PRIVATE swiftlet_warnings)
 
-swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance_supervisor)
+# The node's start-up work on its parameters (vehicle model, PID tuning, transition fit): the
+# node and `launch --inproc` share it. Paths and logging format from swiftlet_common; no DDS.
+add_library(swiftlet_guidance_setup STATIC guidance_setup.cpp)
+target_link_libraries(swiftlet_guidance_setup PUBLIC swiftlet_guidance_supervisor swiftlet_vehicle PRIVATE swiftlet_common
+  swiftlet_warnings)
+
+swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance_setup)

@@ -13,12 +13,11 @@
 #include "components/guidance/controller.hpp"
 #include "components/guidance/flightplan_file.hpp"
 #include "components/guidance/guidance_node_params.hpp"
+#include "components/guidance/guidance_setup.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/supervisor.hpp"
-#include "vehicle/vehicle_file.hpp"
 
 #include <chrono>
-#include <fstream>
 #include <cmath>
 #include <mutex>
 #include <optional>
@@ -43,78 +42,6 @@ Flightplan from_msg(const msg::Flightplan& m) {
   return p;
 }
 
-// The parameters with the guidance model built from the vehicle file (and the deliberate model
-// error of guidance.model), and bangbang-comp's transition fit: explicit guidance.compensation
-// keys, else the fit of that vehicle. Without either, bangbang-comp is refused.
-template <class P>
-bool at_defaults(const P& p) {
-  YAML::Emitter given, none;
-  given << params::dump(p);
-  none << params::dump(P{});
-  return std::string(given.c_str()) == none.c_str();
-}
-
-bool predicts_no_loss(const TransitionCompensationParams& c) { return at_defaults(c); }
-
-// The PID gains: explicit guidance.pid keys, else the vehicle's tuning (`swiftlet tune-pid`),
-// else the defaults, which were tuned on the Bebop and overshoot on vehicles with less drag.
-void apply_pid_tuning(GuidanceNodeParams& p, const std::string& vehicle_path, ComponentContext& ctx) {
-  const std::string file = p.pid_file.empty() ? vehicle::pid_tuning_path(vehicle_path) : resolve_deploy_path(p.pid_file);
-  if (!at_defaults(p.guidance.pid)) {
-    ctx.log->info("pid: gains from guidance.pid keys");
-  } else if (std::ifstream(file).good()) {
-    params::load_file(p.guidance.pid, file);
-    ctx.log->info("pid: gains of this vehicle from {} (kp_pos_per_s {})", file, p.guidance.pid.kp_pos_per_s);
-  } else if (!p.pid_file.empty()) {
-    throw params::ParamError("key 'pid_file': " + file + " does not exist; allowed: a PID tuning file, e.g. made by "
-                             "swiftlet tune-pid --vehicle " + p.vehicle_file + " -o FILE");
-  } else {
-    ctx.log->warn("pid: no tuning for this vehicle ({}): default gains, which may overshoot it; make them with "
-                  "swiftlet tune-pid --vehicle {} --store", file, p.vehicle_file);
-  }
-}
-
-GuidanceNodeParams with_vehicle(GuidanceNodeParams p, ComponentContext& ctx) {
-  const std::string vehicle_path = resolve_deploy_path(p.vehicle_file);
-  const vehicle::VehicleParams v = vehicle::load_vehicle_file(vehicle_path);
-  if (const std::string err = p.guidance.vehicle.set_vehicle(v, p.guidance.model); !err.empty()) {
-    throw params::ParamError("in group 'guidance': " + err);
-  }
-  ctx.log->info("{}; guidance model mass {} kg (mass_scale {}), drag {} kg/s (drag_scale {}), max tilt {} deg",
-                vehicle::summary(p.vehicle_file, v), p.guidance.vehicle.mass_kg, p.guidance.model.mass_scale,
-                p.guidance.vehicle.drag_coefficient_kgps, p.guidance.model.drag_scale, p.guidance.vehicle.max_tilt_deg);
-
-  apply_pid_tuning(p, vehicle_path, ctx);
-
-  const bool explicit_fit = !predicts_no_loss(p.guidance.compensation);
-  const std::string fit = p.transition_file.empty() ? vehicle::transition_fit_path(vehicle_path)
-                                                    : resolve_deploy_path(p.transition_file);
-  if (explicit_fit) {
-    ctx.log->info("bangbang-comp: transition models from guidance.compensation keys");
-  } else if (std::ifstream(fit).good()) {
-    params::load_file(p.guidance.compensation, fit);
-    ctx.log->info("bangbang-comp: transition models of this vehicle from {}", fit);
-  } else if (p.guidance.controller == "bangbang-comp") {
-    throw params::ParamError(vehicle_path + ": bangbang-comp needs this vehicle's transition fit, and " + fit +
-                             " does not exist; make it with: swiftlet fit-transition --generate runs/transition --count 300 "
-                             "--vehicle " + p.vehicle_file + " --store" +
-                             " (or fly bangbang or pid, or name a fit with guidance transition_file=FILE)");
-  } else {
-    ctx.log->info("no transition fit for this vehicle ({}): bangbang-comp is unavailable", fit);
-  }
-  return p;
-}
-
-SupervisorParams supervisor_params(const GuidanceNodeParams& p) {
-  SupervisorParams sp;
-  sp.guidance = p.guidance;
-  sp.mission = p.mission;
-  sp.untrusted = p.untrusted;
-  sp.state_timeout_s = p.state_timeout_s;
-  sp.peer_wait_s = p.peer_wait_s;
-  return sp;
-}
-
 SupervisedEstimate from_msg(const msg::StateEstimate& m) {
   SupervisedEstimate e;
   e.stamp_ns = static_cast<std::int64_t>(m.stamp_ns());
@@ -131,23 +58,20 @@ PeerProgress from_msg(const msg::GuidanceStatus& m) {
   return PeerProgress{m.plan_id(), m.waypoint_index(), m.lap(), m.flightplan_done(), m.writer().to_string()};
 }
 
-// Every flightplan waypoint that asks for bangbang-comp needs the vehicle's transition fit.
-void check_compensation_available(const Flightplan& plan, const GuidanceNodeParams& p) {
-  if (!predicts_no_loss(p.guidance.compensation)) return;
-  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
-    if (plan.waypoints[i].controller == "bangbang-comp") {
-      throw params::ParamError(p.flightplan_file + ": waypoint " + std::to_string(i) +
-                               " asks for bangbang-comp, and this vehicle (" + p.vehicle_file +
-                               ") has no transition fit; make it with swiftlet fit-transition --generate "
-                               "runs/transition --count 300 --vehicle " + p.vehicle_file + " --store");
+SetupLog setup_log(ComponentContext& ctx) {
+  return [&ctx](bool warn, const std::string& line) {
+    if (warn) {
+      ctx.log->warn("{}", line);
+    } else {
+      ctx.log->info("{}", line);
     }
-  }
+  };
 }
 
 class GuidanceNode {
  public:
   GuidanceNode(ComponentContext& ctx, const GuidanceNodeParams& p)
-      : ctx_(ctx), p_(with_vehicle(p, ctx)), supervisor_(supervisor_params(p_)), state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
+      : ctx_(ctx), p_(with_vehicle(p, setup_log(ctx))), supervisor_(supervisor_params(p_)), state_arbiter_(s_to_ns(p.loop.ownership_lease_s)) {
     if (!p.flightplan_file.empty()) {
       Flightplan plan = load_flightplan(resolve_deploy_path(p.flightplan_file));
       check_compensation_available(plan, p_);
