@@ -16,9 +16,14 @@ SimHarness::SimHarness(const HarnessConfig& config)
   sim::PlantState s;
   s.p_WB = config.p_start_WB;
   s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(config.yaw_start_rad, Eigen::Vector3d::UnitZ()));
-  s.rotor_speed_radps.setConstant(config.vehicle.hover_rotor_speed_radps());
-  plant_.reset(s);
-  indi_.reset(s.rotor_speed_radps);
+  if (config.start_hovering) {
+    s.rotor_speed_radps.setConstant(config.vehicle.hover_rotor_speed_radps());
+    plant_.reset(s);
+    indi_.reset(s.rotor_speed_radps);
+  } else {
+    plant_.reset(s);
+    indi_.reset();
+  }
 }
 
 void SimHarness::add_estimation(const EstimationConfig& config) {

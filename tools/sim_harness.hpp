@@ -27,6 +27,7 @@ struct HarnessConfig {
   int plant_substeps = 4;           // -, plant RK4 steps per control period (2048 Hz)
   Eigen::Vector3d p_start_WB{0.0, 0.0, -1.0};  // m, NED: the hover it starts in
   double yaw_start_rad = 0.0;                  // rad
+  bool start_hovering = true;  // false: at rest at p_start_WB, rotors stopped, INDI at its idle (a launch's start)
 };
 
 /// The estimator and its mocap input, fed by the harness at every control period.
@@ -57,13 +58,26 @@ class SimHarness {
   /// plant steps plant_substeps times to the next period. Returns INDI's output.
   template <class SetpointFn>
   attitude::IndiOutput step(SetpointFn&& setpoint) {
+    attitude::IndiOutput out;
+    step_commanded([&](const HarnessTick& tick) {
+      const attitude::AttitudeSetpoint sp = setpoint(tick);
+      out = indi_.update(sp, tick.imu.w_WB_B, tick.truth.q_WB, dt_s_);
+      return out.rotor_speed_cmd_radps;
+    });
+    return out;
+  }
+
+  /// One control period whose rotor command (rad/s) the caller computes, for an attitude loop
+  /// around indi() of its own (another attitude source, idle, failsafes): the IMU samples the
+  /// plant, the estimation (if any) takes it, command(tick) gives the rotor speeds the plant
+  /// steps plant_substeps times under.
+  template <class CommandFn>
+  void step_commanded(CommandFn&& command) {
     const sim::ImuSample imu = imu_.sample(plant_, dt_s_);
     if (estimation_) estimate(imu);
-    const attitude::AttitudeSetpoint sp = setpoint(HarnessTick{ticks_, dt_s_, plant_.state(), imu});
-    const attitude::IndiOutput out = indi_.update(sp, imu.w_WB_B, plant_.state().q_WB, dt_s_);
-    for (int k = 0; k < substeps_; ++k) plant_.step(dt_s_ / substeps_, out.rotor_speed_cmd_radps);
+    const Eigen::Vector4d cmd = command(HarnessTick{ticks_, dt_s_, plant_.state(), imu});
+    for (int k = 0; k < substeps_; ++k) plant_.step(dt_s_ / substeps_, cmd);
     ++ticks_;
-    return out;
   }
 
   std::int64_t ticks() const { return ticks_; }
