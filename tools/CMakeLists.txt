@@ -23,8 +23,13 @@ add_library(swiftlet_launch STATIC
   launch/run_directory.cpp
   launch/launcher.cpp
   launch/hosted_component.cpp
-  launch/launch_command.cpp)
+  launch/launch_command.cpp
+  inproc/inproc_config.cpp
+  inproc/inproc_flight.cpp
+  inproc/inproc_launch.cpp
+  inproc/inproc_recorder.cpp)
 target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
+  swiftlet_sim_harness swiftlet_guidance_setup swiftlet_recording
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_natnet_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 

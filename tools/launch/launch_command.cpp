@@ -14,6 +14,9 @@ void add_launch_command(CLI::App& app) {
   cmd->add_flag("--compose", o->compose,
                 "run every component on a thread of the launcher instead of as a process (samples go by "
                 "intra-process delivery); kill faults need processes");
+  cmd->add_flag("--inproc", o->inproc,
+                "fly the components' libraries in one thread without DDS (simulated time, no hop delays; "
+                "faults that need processes are refused)");
   cmd->add_option("--out", o->out_dir, "run directory (default: runs/<scenario>-<controller>-<time>)");
   cmd->add_option("--controller", o->controller, "guidance controller")
       ->check(CLI::IsMember({"bangbang", "bangbang-comp", "pid"}));

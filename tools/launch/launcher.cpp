@@ -12,6 +12,8 @@
 #include "common/shm_segments.hpp"
 #include "common/signals.hpp"
 #include "common/time.hpp"
+#include "tools/inproc/inproc_launch.hpp"
+#include "tools/launch/flightplan_msg.hpp"
 #include "tools/launch/run_directory.hpp"
 #include "tools/launch/run_events.hpp"
 #include "tools/launch/run_plan.hpp"
@@ -37,23 +39,6 @@
 namespace swiftlet::launch {
 
 namespace {
-
-msg::Flightplan to_msg(const guidance::Flightplan& plan) {
-  msg::Flightplan m;
-  m.plan_id(plan.id);
-  m.laps(plan.laps);
-  m.loop_start(plan.loop_start);
-  for (const auto& w : plan.waypoints) {
-    msg::Waypoint x;
-    x.p_W(to_array(w.p_W));
-    x.speed_mps(w.speed_mps);
-    x.acceptance_radius_m(w.acceptance_radius_m);
-    x.heading_rad(w.heading_rad);
-    x.controller(w.controller);
-    m.waypoints().push_back(x);
-  }
-  return m;
-}
 
 // The launcher's DDS side: what its loop reads and writes.
 struct LauncherTopics {
@@ -366,7 +351,7 @@ void enter_ground_host(const RunPlan& plan) {
 int run_launch(const LaunchOptions& options) {
   try {
     Scenario s = load_scenario(resolve_deploy_path(options.scenario));
-    if (!options.compose) {
+    if (!options.compose && !options.inproc) {
       if (const std::string e = shm_space_error(); !e.empty()) {
         std::cerr << "launch: " << e << "\n";
         return params::kParamErrorExitCode;
@@ -375,6 +360,7 @@ int run_launch(const LaunchOptions& options) {
     const int domain = choose_domain(options);
     const std::string out_dir = default_out_dir(s, options);
     const RunPlan plan = make_run_plan(std::move(s), options, domain, out_dir);
+    if (plan.inproc) return inproc::run_inproc(plan, options);
     if (plan.scenario.hosts.split()) enter_ground_host(plan);
     if (plan.scenario.discovery == "server") ::setenv("ROS_DISCOVERY_SERVER", plan.scenario.discovery_server.c_str(), 1);
     return Launcher(plan, options).run();

@@ -76,6 +76,7 @@ std::string timestamp() {
 void apply_options(Scenario& s, RunPlan& plan, const LaunchOptions& o) {
   plan.lockstep = (o.mode.empty() ? s.mode : o.mode) == "lockstep";
   plan.compose = o.compose;
+  plan.inproc = o.inproc;
   if (!o.controller.empty()) s.controller = o.controller;
   if (o.seed) s.seed = *o.seed;
   if (!o.vehicle.empty()) s.vehicle = o.vehicle;

@@ -49,6 +49,7 @@ struct RunPlan {
   Scenario scenario;            // with the options' overrides (controller, seed, vehicle) and the recorder
   bool lockstep = true;
   bool compose = false;         // components on threads of the launcher
+  bool inproc = false;          // the components' libraries in one thread without DDS (tools/inproc/)
   bool observe_acks = false;    // lockstep: a fault ends a component after its ack, so acks are watched
   int domain = 0;
   std::string out_dir;          // absolute

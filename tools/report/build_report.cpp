@@ -290,11 +290,15 @@ void write_outcome(std::ostream& h, const json& m, const std::string& run_dir) {
     h << ": " << html_escape(m["outcome_detail"].get<std::string>());
   }
   h << "</p>\n<table>\n";
-  for (const char* k : {"scenario", "controller", "mode", "seed", "sim_time_s", "wall_time_s", "max_touchdown_speed_mps",
-                        "undecodable_samples"}) {
+  for (const char* k : {"scenario", "controller", "mode", "deployment", "transport", "seed", "sim_time_s", "wall_time_s",
+                        "max_touchdown_speed_mps", "undecodable_samples"}) {
     h << "<tr><th class=\"l\">" << k << "</th><td class=\"l\">" << cell(get(m, k)) << "</td></tr>\n";
   }
   h << "<tr><th class=\"l\">run directory</th><td class=\"l\">" << html_escape(run_dir) << "</td></tr>\n</table>\n";
+  if (get(m, "transport") == "inproc") {
+    h << "<p>No DDS was involved: the components' libraries flew in one thread (<code>launch --inproc</code>), each "
+         "sample used in the tick it was made, without the lockstep run's tick per hop.</p>\n";
+  }
 }
 
 // The scenario file as the run directory holds it.
