@@ -96,8 +96,13 @@ int run_sweep(const SweepCommand& c) {
     return 0;
   }
   std::ofstream(out + "/" + sweep::kManifestFile) << sweep::plan_to_json(plan).dump(2) << "\n";
-  std::cerr << "sweep: " << plan.runs.size() << " runs, " << c.jobs << " at a time on DDS domains " << pool.base_domain
-            << "-" << pool.base_domain + c.jobs - 1 << " -> " << report::display_path(out) << "\n";
+  std::cerr << "sweep: " << plan.runs.size() << " runs, " << c.jobs << " at a time";
+  if (c.sweep.inproc) {
+    std::cerr << " in process, without DDS";
+  } else {
+    std::cerr << " on DDS domains " << pool.base_domain << "-" << pool.base_domain + c.jobs - 1;
+  }
+  std::cerr << " -> " << report::display_path(out) << "\n";
   try {
     if (const int rc = sweep::run_pool(plan, out, pool); rc != 0) return rc;
   } catch (const std::exception& e) {
@@ -124,7 +129,8 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--repeat", o.repeat, "runs per combination, seeds 1..N")->check(CLI::Range(1, 100));
   cmd->add_option("--out", o.out, "sweep directory (default: runs/sweep-<scenario>-<time>)");
   cmd->add_flag("--realtime", o.realtime, "run in real time instead of lockstep");
-  cmd->add_flag("--compose", o.compose, "run each launch composed in one process (launch --compose)");
+  auto* compose = cmd->add_flag("--compose", o.compose, "run each launch composed in one process (launch --compose)");
+  cmd->add_flag("--inproc", o.inproc, "run each launch in one thread without DDS (launch --inproc)")->excludes(compose);
   cmd->add_option("--jobs", c->jobs, "launches at once, each on its own DDS domain (default: the number of CPUs)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--domain", c->domain, "DDS domain of the first concurrent launch; the others take the next ones")

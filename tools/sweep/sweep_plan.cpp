@@ -49,6 +49,7 @@ std::vector<std::string> launch_argv(const SweepOptions& o, const SweepPlan& pla
   if (!row.controller.empty()) argv.insert(argv.end(), {"--controller", row.controller});
   if (!o.vehicle.empty()) argv.insert(argv.end(), {"--vehicle", fs::absolute(o.vehicle).string()});
   if (o.compose) argv.push_back("--compose");
+  if (o.inproc) argv.push_back("--inproc");
   for (std::size_t k = 0; k < plan.axes.size(); ++k) argv.insert(argv.end(), {"--set", plan.axes[k].key + "=" + row.values[k]});
   return argv;
 }

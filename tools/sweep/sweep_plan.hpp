@@ -19,6 +19,7 @@ struct SweepOptions {
   std::string out;
   bool realtime = false;
   bool compose = false;
+  bool inproc = false;  // each launch --inproc: one thread, no DDS
   std::string vehicle;  // empty: the scenario's
 };
 
