@@ -7,6 +7,8 @@
 #include "tools/launch/run_directory.hpp"
 #include "tools/report/metrics.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,14 @@ namespace swiftlet::inproc {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// s of CPU time this thread has used: on a shared machine the wall time of the stepping says how
+// much CPU the run was given as much as what the flight costs.
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
 
 // The launcher's loop (tools/launch/launcher.cpp) on the flight's ticks: 50 Hz, at the first tick
 // at or after each due time, as a lockstep loop runs.
@@ -44,6 +54,7 @@ class InprocLauncher {
   std::int64_t t_start_ns_ = -1;
   std::int64_t done_at_ns_ = -1;
   double last_t_s_ = 0.0;
+  double first_step_cpu_s_ = 0.0, last_step_cpu_s_ = 0.0;
   Clock::time_point wall_start_ = Clock::now(), first_step_wall_, last_step_wall_, last_progress_;
 };
 
@@ -82,6 +93,7 @@ void InprocLauncher::tick() {
   if (t_start_ns_ < 0) {
     t_start_ns_ = flight_.now_ns();
     first_step_wall_ = wall_now;
+    first_step_cpu_s_ = thread_cpu_s();
     if (const std::string err = flight_.offer_flightplan(plan_.flightplan); !err.empty()) {
       event("flightplan", "refused by guidance: " + err);
     }
@@ -90,6 +102,7 @@ void InprocLauncher::tick() {
   }
   const double t = static_cast<double>(flight_.now_ns() - t_start_ns_) * 1e-9;
   last_step_wall_ = wall_now;
+  last_step_cpu_s_ = thread_cpu_s();
   last_t_s_ = t;
   apply_faults(t);
   if (check_end(t)) return;
@@ -157,7 +170,15 @@ launch::RunSummary InprocLauncher::fly() {
     next_ns += period_ns;
     if (next_ns <= now) next_ns += ((now - next_ns) / period_ns + 1) * period_ns;
   }
-  if (!quiet_) std::cerr << "\n";
+  if (!quiet_) {
+    const double wall_s = std::chrono::duration<double>(last_step_wall_ - first_step_wall_).count();
+    const double cpu_s = last_step_cpu_s_ - first_step_cpu_s_;
+    char line[200];
+    std::snprintf(line, sizeof line, "\nlaunch: stepping %.2f s of flight in %.3f s wall (%.0fx), %.3f s CPU of the "
+                  "flight's thread (%.0fx, %.2f us per tick)\n", last_t_s_, wall_s, wall_s > 0 ? last_t_s_ / wall_s : 0.0,
+                  cpu_s, cpu_s > 0 ? last_t_s_ / cpu_s : 0.0, cpu_s / (last_t_s_ * 1e9 / double(flight_.period_ns())) * 1e6);
+    std::cerr << line;
+  }
   launch::RunSummary s;
   s.outcome = outcome_;
   s.outcome_detail = outcome_detail_;
