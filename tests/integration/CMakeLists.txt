@@ -188,6 +188,15 @@ add_test(NAME integration.sweep.jobs_emit_collect
 set_tests_properties(integration.sweep.jobs_emit_collect PROPERTIES LABELS integration TIMEOUT 600)
 
 
+# launch --inproc (no DDS): the rectangle completes, deterministically, within tolerances of the
+# composed lockstep run (on a pool domain); sweep --inproc; refused faults and options.
+swiftlet_pool_domain(domain)
+add_test(NAME integration.inproc.rectangle
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/inproc.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_SOURCE_DIR}
+    ${CMAKE_BINARY_DIR}/test-runs/inproc ${domain})
+set_tests_properties(integration.inproc.rectangle PROPERTIES LABELS integration TIMEOUT 300)
+swiftlet_domain_lock(integration.inproc.rectangle ${domain})
+
 # The NatNet path as processes on loopback unicast: mock Motive server (mocap, output: natnet)
 # -> the NatNet ingest -> mocap/pose, and garbage on the data port (domain 225, UDP 6510-6511).
 swiftlet_gtest(test_natnet_link SOURCES test_natnet_link.cpp LIBS swiftlet_common swiftlet_natnet)

@@ -63,6 +63,7 @@ void check_inproc(const launch::RunPlan& plan) {
   if (!plan.lockstep) throw ParamError("--inproc flies on simulated time; drop --realtime");
   if (plan.compose) throw ParamError("--inproc and --compose: choose one (--inproc runs without DDS at all)");
   if (s.discovery == "server") throw ParamError(s.path + ": discovery: server is DDS discovery; --inproc has no DDS");
+  check_faults(plan);  // first: the fault is what a scenario that needs processes is about
   std::map<std::string, std::string> seen;  // executable -> instance name
   for (const auto& c : s.components) {
     if (c.executable == "recorder") continue;  // the in-process run records itself
@@ -83,18 +84,25 @@ void check_inproc(const launch::RunPlan& plan) {
                        "guidance and attitude");
     }
   }
-  check_faults(plan);
 }
 
 InprocComponents inproc_components(const launch::RunPlan& plan) {
   InprocComponents out;
   for (const auto& c : plan.components) {
     const std::string& e = c.spec.executable;
-    if (e == "plant") load_from_argv(out.plant, c), out.plant_name = c.spec.name;
-    if (e == "mocap") load_from_argv(out.mocap, c), out.mocap_name = c.spec.name;
-    if (e == "estimator") load_from_argv(out.estimator, c), out.estimator_name = c.spec.name;
-    if (e == "attitude") load_from_argv(out.attitude, c), out.attitude_name = c.spec.name;
-    if (e == "guidance") {
+    if (e == "plant") {
+      load_from_argv(out.plant, c);
+      out.plant_name = c.spec.name;
+    } else if (e == "mocap") {
+      load_from_argv(out.mocap, c);
+      out.mocap_name = c.spec.name;
+    } else if (e == "estimator") {
+      load_from_argv(out.estimator, c);
+      out.estimator_name = c.spec.name;
+    } else if (e == "attitude") {
+      load_from_argv(out.attitude, c);
+      out.attitude_name = c.spec.name;
+    } else if (e == "guidance") {
       load_from_argv(out.guidance, c);
       out.guidance_name = c.spec.name;
       try {
