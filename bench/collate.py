@@ -337,13 +337,22 @@ def steady_rtf(prefix):
     return sim / wall if sim and wall else None
 
 
-# The composed runs: the one with the median steady real-time factor is shown, all are listed.
-composed = sorted((p for p in (f"ls_compose{k}" for k in (1, 2, 3)) if os.path.exists(os.path.join(work, f"{p}.rc"))),
+# The composed and the --inproc runs: the one with the median steady real-time factor is shown,
+# all are listed.
+def repeated(base):
+    runs = sorted((p for p in (f"{base}{k}" for k in (1, 2, 3)) if os.path.exists(os.path.join(work, f"{p}.rc"))),
                   key=lambda p: steady_rtf(p) or 0.0)
-composed_rtfs = [steady_rtf(p) for p in sorted(composed)]
+    return runs, [steady_rtf(p) for p in sorted(runs)]
+
+
+composed, composed_rtfs = repeated("ls_compose")
+inproc, inproc_rtfs = repeated("ls_inproc")
 LOCKSTEP = [("ls", "processes")]
 if composed:
     LOCKSTEP.append((composed[len(composed) // 2], "composed in one process (--compose)"))
+if inproc:
+    LOCKSTEP.append((inproc[len(inproc) // 2], "in one thread without DDS (--inproc)"))
+AIM = {"ls_inproc": 200}  # x real time; the others' aim is 20x
 res["lockstep"] = {}
 for prefix, deployment in LOCKSTEP:
     if not os.path.exists(os.path.join(work, f"{prefix}.rc")):
@@ -354,6 +363,7 @@ for prefix, deployment in LOCKSTEP:
     st_sim, st_wall = m.get("stepping_sim_s"), m.get("stepping_wall_s")
     steady = st_sim / st_wall if st_sim and st_wall else None
     truth = probe.get("truth", {})
+    aim = next((a for base, a in AIM.items() if prefix.startswith(base)), 20)
     res["lockstep"][prefix] = {"scenario": ls_scenario, "deployment": deployment, "launcher_rc": rc,
                                "outcome": m.get("outcome"), "sim_time_s": sim_t, "wall_time_s": wall_t, "rtf": rtf,
                                "stepping_sim_s": st_sim, "stepping_wall_s": st_wall, "steady_rtf": steady,
@@ -366,21 +376,22 @@ for prefix, deployment in LOCKSTEP:
     P("|---|---|---|---|")
     if rtf:
         P(f"| sim_time_s / wall_time_s (metrics.json; wall includes start-up, discovery, shutdown) | "
-          f"{fmt(sim_t, 2)} s / {fmt(wall_t, 2)} s | 1.0 (real time); aim 20x | {fmt(rtf, 2)}x; {fmt(rtf / 20, 2)} of aim |")
+          f"{fmt(sim_t, 2)} s / {fmt(wall_t, 2)} s | 1.0 (real time); aim {aim}x | {fmt(rtf, 2)}x; {fmt(rtf / aim, 2)} of aim |")
     if steady:
         P(f"| steady state: stepping_sim_s / stepping_wall_s (metrics.json: the launcher's first step to its last) | "
-          f"{fmt(st_sim, 2)} s / {fmt(st_wall, 2)} s | 1.0; aim 20x | {fmt(steady, 2)}x; {fmt(steady / 20, 2)} of aim |")
-    if prefix.startswith("ls_compose") and len(composed_rtfs) > 1:
-        P(f"| steady state of each composed run, in order (this table: the median) | "
-          f"{', '.join(fmt(r, 2) + 'x' for r in composed_rtfs)} | | |")
-        res["lockstep"][prefix]["steady_rtf_of_each_run"] = composed_rtfs
+          f"{fmt(st_sim, 2)} s / {fmt(st_wall, 2)} s | 1.0; aim {aim}x | {fmt(steady, 2)}x; {fmt(steady / aim, 2)} of aim |")
+    for base, rtfs in (("ls_compose", composed_rtfs), ("ls_inproc", inproc_rtfs)):
+        if prefix.startswith(base) and len(rtfs) > 1:
+            P(f"| steady state of each run, in order (this table: the median) | "
+              f"{', '.join(fmt(r, 2) + 'x' for r in rtfs)} | | |")
+            res["lockstep"][prefix]["steady_rtf_of_each_run"] = rtfs
     if truth.get("count") and steady:
         P(f"| sim/truth samples recorded | {truth['count']} over "
           f"{fmt((truth['last_stamp_ns'] - truth['first_stamp_ns']) * 1e-9, 2)} s sim | | "
           f"{fmt(st_wall / (st_sim * 512) * 1e6)} us wall per 1/512 s of sim (steady) |")
     best = steady or rtf
     if best:
-        aims.append((f"lockstep >= 20x real time ({deployment})", f"{fmt(best, 2)}x (steady)", best >= 20))
+        aims.append((f"lockstep >= {aim}x real time ({deployment})", f"{fmt(best, 2)}x (steady)", best >= aim))
     P("")
     P(f"Processes during the lockstep run, {deployment}:")
     P("")
