@@ -14,7 +14,8 @@ add_library(swiftlet_common STATIC
   paths.cpp
   process.cpp
   shm_segments.cpp
-  signals.cpp)
+  signals.cpp
+  topic_access.cpp)
 target_link_libraries(swiftlet_common
   PUBLIC swiftlet_params swiftlet_msgs swiftlet_root_include spdlog::spdlog CLI11::CLI11 Eigen3::Eigen Threads::Threads
   PRIVATE swiftlet_warnings)

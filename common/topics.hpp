@@ -21,6 +21,11 @@ struct Topic {
   const char* reader_profile;  // of its readers; the writers' one but for guidance/status
   const char* writers;         // the processes that write it (docs/architecture.md, Process graph)
   const char* readers;         // the processes that read it
+  // Who may write and who may read it under DDS-Security (common/topic_access.hpp turns these
+  // into each process's permissions): process kinds, space-separated, from kProcessKinds; "*" is
+  // every process of a run (not the operator). Nothing else grants access to a topic.
+  const char* may_write;
+  const char* may_read;
   /// Recorded by the recorder (the lockstep protocol's own topics are not).
   bool recorded = true;
 
@@ -30,34 +35,34 @@ struct Topic {
 
 namespace topics {
 inline constexpr Topic<msg::GroundTruth> kTruth{"sim/truth", "sensor", "sensor", "plant",
-                                                "mocap, recorder, launcher, attitude (attitude_source: truth)"};
-inline constexpr Topic<msg::ImuSample> kImu{"sensors/imu", "sensor", "sensor", "plant", "estimator, attitude, recorder"};
+                                                "mocap, recorder, launcher, attitude (attitude_source: truth)", "plant", "mocap attitude recorder launcher operator"};
+inline constexpr Topic<msg::ImuSample> kImu{"sensors/imu", "sensor", "sensor", "plant", "estimator, attitude, recorder", "plant", "estimator attitude recorder operator"};
 inline constexpr Topic<msg::MocapPose> kMocapPose{"mocap/pose", "sensor", "sensor", "mocap (output: dds) or natnet",
-                                                "estimator, recorder"};
+                                                "estimator, recorder", "mocap natnet", "estimator recorder operator"};
 inline constexpr Topic<msg::StateEstimate> kState{"estimator/state", "estimate", "estimate",
-                                                  "estimator (and a standby)", "guidance, attitude, recorder"};
+                                                  "estimator (and a standby)", "guidance, attitude, recorder", "estimator", "guidance attitude recorder operator"};
 inline constexpr Topic<msg::AttitudeSetpoint> kAttitudeSetpoint{
     "guidance/attitude_setpoint", "command", "command", "guidance (and a standby, or swiftlet demo --steps)",
-    "attitude, recorder"};
+    "attitude, recorder", "guidance", "attitude recorder operator"};
 inline constexpr Topic<msg::GuidanceStatus> kGuidanceStatus{"guidance/status", "status", "sensor", "guidance",
-                                                            "recorder, launcher, a peer guidance"};
+                                                            "recorder, launcher, a peer guidance", "guidance", "guidance recorder launcher operator"};
 inline constexpr Topic<msg::MotorCommand> kMotorCommand{"attitude/motor_command", "command", "command", "attitude",
-                                                        "plant, recorder"};
+                                                        "plant, recorder", "attitude", "plant recorder operator"};
 inline constexpr Topic<msg::Flightplan> kFlightplan{"mission/flightplan", "state", "state", "launcher (or an operator)",
-                                                    "guidance, recorder"};
+                                                    "guidance, recorder", "launcher operator", "guidance recorder operator"};
 inline constexpr Topic<msg::ParamRequest> kParamRequest{
     "param/request", "service", "service", "swiftlet param, swiftlet ctl, launcher (set faults)",
-    "every process (its own name), launcher (ctl), recorder"};
+    "every process (its own name), launcher (ctl), recorder", "launcher operator", "* operator"};
 inline constexpr Topic<msg::ParamReply> kParamReply{"param/reply", "service", "service", "every process, launcher",
-                                                    "the asking tool, recorder"};
+                                                    "the asking tool, recorder", "*", "launcher recorder operator"};
 inline constexpr Topic<msg::Clock> kClock{"sim/clock", "lockstep", "lockstep", "plant (clock master)",
-                                          "every follower", false};
+                                          "every follower", "plant", "*", false};
 inline constexpr Topic<msg::StepDone> kStepDone{"sim/step_done", "lockstep", "lockstep", "every follower",
-                                                "plant, launcher", false};
+                                                "plant, launcher", "*", "plant launcher", false};
 /// Every process's Health, on "NAME/health" (health(NAME)); the recorder records those of the
 /// components it is told (health_of).
 inline constexpr Topic<msg::Health> kHealth{"NAME/health", "health", "health", "every process",
-                                            "launcher, recorder"};
+                                            "launcher, recorder", "*", "launcher recorder operator"};
 
 /// The topic of component's Health.
 inline std::string health(const std::string& component) { return component + "/health"; }
