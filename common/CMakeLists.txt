@@ -6,6 +6,7 @@ target_link_libraries(swiftlet_params INTERFACE swiftlet_root_include yaml-cpp E
 add_library(swiftlet_common STATIC
   component.cpp
   dds_node.cpp
+  dds_security.cpp
   domain_ports.cpp
   executor.cpp
   health.cpp

@@ -86,6 +86,11 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::Range(0, 99));
   app.add_option("--cpus", o.cpus, "run every thread on these CPUs only, e.g. 1 or 0,2-3 (default: any)")
       ->check(cpu_list_error);
+  app.add_option("--keystore", o.keystore,
+                 "DDS-Security keystore (swiftlet keys create); the participant authenticates as --enclave and may "
+                 "use only the topics its permissions grant (default: unsecured)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--enclave", o.enclave, "the keystore's enclave this process runs as (default: --name)");
 }
 
 void apply_scheduling(const CommonOptions& opts, spdlog::logger& log) {

@@ -77,6 +77,8 @@ struct CommonOptions {
   double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
   int rt_priority = 0;                 // --rt-priority: SCHED_FIFO priority of every thread (0: off)
   std::string cpus;                    // --cpus: CPUs every thread may run on, "1" or "0,2-3" (empty: any)
+  std::string keystore;                // --keystore: DDS-Security keystore (empty: unsecured)
+  std::string enclave;                 // --enclave: its enclave; empty: the instance name
 };
 
 /// Puts the calling thread, and so every thread it starts afterwards, under SCHED_FIFO at
@@ -159,7 +161,9 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   }
   try {
     const int domain = opts.domain >= 0 ? opts.domain : domain_from_env(0);
-    Node node(NodeOptions{opts.name, domain, opts.qos_file, opts.participant_id, /*data_sharing=*/hosted == nullptr});
+    const Credentials credentials{opts.keystore, opts.enclave.empty() ? opts.name : opts.enclave};
+    Node node(NodeOptions{opts.name, domain, opts.qos_file, opts.participant_id, /*data_sharing=*/hosted == nullptr,
+                          credentials});
     std::unique_ptr<Executor> executor = make_executor(opts, node);
     latch.attach(executor.get());
     struct Detach {
@@ -181,6 +185,12 @@ int run_component(int argc, char** argv, const char* default_name, const char* d
   } catch (const params::ParamError& e) {
     log->error("parameter error: {}", e.what());
     return params::kParamErrorExitCode;
+  } catch (const KeystoreError& e) {
+    log->critical("{}", e.what());
+    return kNotPermittedExitCode;
+  } catch (const NotPermitted& e) {
+    log->critical("{}", e.what());
+    return kNotPermittedExitCode;
   } catch (const std::exception& e) {
     log->critical("{}", e.what());
     return 1;

@@ -103,6 +103,13 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   // never received acknowledgements (its reliable writers filled up).
   const int id = options_.participant_id >= 0 ? options_.participant_id : participant_id_from_env();
   if (id >= 0) pqos.wire_protocol().participant_id = id;
+  if (options_.credentials.secured()) {
+    check_credentials(options_.credentials);
+    for (const auto& [key, value] : security_properties(options_.credentials)) {
+      pqos.properties().properties().emplace_back(key, value);
+    }
+    options_.data_sharing = false;
+  }
   if (udp_only()) {
     pqos.transport().use_builtin_transports = false;
     pqos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
@@ -110,6 +117,11 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   {
     std::lock_guard lifecycle(dds_lifecycle_mutex());
     participant_ = factory->create_participant(options_.domain_id, pqos);
+  }
+  if (!participant_ && options_.credentials.secured()) {
+    throw KeystoreError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id) +
+                        " as enclave '" + options_.credentials.enclave + "' of keystore " +
+                        options_.credentials.keystore + ": Fast DDS refused its identity or permissions (see its log above)");
   }
   if (!participant_) throw DdsError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id));
   guid_prefix_ = participant_->guid().guidPrefix;
@@ -162,6 +174,9 @@ dds::DataWriter* Node::create_writer(dds::Topic* topic, const std::string& profi
   if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
   std::lock_guard lifecycle(dds_lifecycle_mutex());
   dds::DataWriter* w = publisher_->create_datawriter(topic, qos);
+  if (!w && options_.credentials.secured()) {
+    throw NotPermitted(not_permitted_message(options_.credentials, "publish", topic->get_name()));
+  }
   if (!w) throw DdsError("cannot create a writer on '" + topic->get_name() + "' with profile '" + profile + "'");
   return w;
 }
@@ -184,6 +199,9 @@ dds::DataReader* Node::create_reader(dds::Topic* topic, const std::string& profi
   if (udp_only() || !options_.data_sharing) qos.data_sharing().off();
   std::lock_guard lifecycle(dds_lifecycle_mutex());
   dds::DataReader* r = subscriber_->create_datareader(topic, qos, listener);
+  if (!r && options_.credentials.secured()) {
+    throw NotPermitted(not_permitted_message(options_.credentials, "subscribe", topic->get_name()));
+  }
   if (!r) throw DdsError("cannot create a reader on '" + topic->get_name() + "' with profile '" + profile + "'");
   return r;
 }

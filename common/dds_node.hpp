@@ -3,6 +3,7 @@
 // topic name and QoS profile name (profiles from deploy/dds/swiftlet_qos.xml).
 // Nodes and tools only: an algorithm library must not include it (its CMake target has no DDS).
 
+#include "common/dds_security.hpp"
 #include "common/drop_counter.hpp"
 #include "common/lockstep_release.hpp"
 #include "common/messages.hpp"
@@ -50,6 +51,10 @@ struct NodeOptions {
   // shared memory (the lockstep StepDone writer's is about 100 MB), and faulting those pages in
   // was a third of a composed lockstep run's CPU time.
   bool data_sharing = true;
+  // DDS-Security: set, the participant authenticates as this enclave, its readers and writers
+  // are what the enclave's permissions grant (NotPermitted otherwise), and data sharing is off
+  // (Fast DDS delivers no data-sharing samples between secured participants).
+  Credentials credentials{};
 };
 
 /// Highest participant id: its ports stay below 65536 on domain 232.

@@ -45,4 +45,15 @@ class ChildProcess {
   std::optional<ExitStatus> status_;
 };
 
+/// What run_command saw: how the command ended and its stdout and stderr, interleaved.
+struct CommandResult {
+  ExitStatus status;
+  std::string output;
+  bool ok() const { return status.exited && status.code == 0; }
+};
+
+/// Runs argv to its end (argv[0] looked up on PATH, stdin from /dev/null) and returns its
+/// status and output. Throws std::runtime_error when it cannot start.
+CommandResult run_command(const std::vector<std::string>& argv);
+
 }  // namespace swiftlet
