@@ -60,6 +60,7 @@ add_subdirectory(report)
 add_subdirectory(mcap)
 add_subdirectory(optimal)
 add_subdirectory(schema)
+add_subdirectory(keys)
 
 # ./swiftlet's install step against stand-ins for dpkg-query, apt-get, apt-cache, id and sudo.
 add_test(NAME install.stand_ins COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_SOURCE_DIR}/swiftlet)

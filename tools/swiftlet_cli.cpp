@@ -4,6 +4,7 @@
 #include "tools/demo_command.hpp"
 #include "tools/export_command.hpp"
 #include "tools/import_command.hpp"
+#include "tools/keys_command.hpp"
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
 #include "tools/tune_pid_command.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_ctl_command(app);
   swiftlet::tools::add_topic_command(app);
   swiftlet::tools::add_optimal_command(app);
+  swiftlet::tools::add_keys_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
