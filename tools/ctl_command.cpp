@@ -2,6 +2,7 @@
 
 #include "common/dds_node.hpp"
 #include "common/params.hpp"
+#include "tools/keystore_option.hpp"
 #include "tools/param_command.hpp"
 
 #include <iostream>
@@ -16,6 +17,7 @@ struct CtlOptions {
   std::vector<std::string> components;
   int domain = -1;
   double timeout_s = 15.0;
+  ToolIdentity identity;
 };
 
 int run_ctl(const CtlOptions& o) {
@@ -29,7 +31,7 @@ int run_ctl(const CtlOptions& o) {
   std::string args = o.components.front();
   if (want == 2) args += " " + o.components.back();
   const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
-  const auto answer = ask(domain, "launcher", msg::PARAM_SET, o.command, args, o.timeout_s);
+  const auto answer = ask(domain, "launcher", msg::PARAM_SET, o.command, args, o.timeout_s, o.identity.credentials());
   if (!answer) {
     std::cerr << "ctl: no launcher answered on DDS domain " << domain << " within " << o.timeout_s
               << " s (is a real-time launch running there? see --domain)\n";
@@ -56,7 +58,8 @@ void add_ctl_command(CLI::App& app) {
   cmd->add_option("--domain", o->domain, "DDS domain id of the launch (default: SWIFTLET_DOMAIN or 0)")
       ->check(CLI::Range(0, 232));
   cmd->add_option("--timeout", o->timeout_s, "s to wait for the launcher's answer")->check(CLI::Range(0.1, 600.0));
-  cmd->callback([o] { throw CLI::RuntimeError(run_ctl(*o)); });
+  add_keystore_option(cmd, o->identity);
+  cmd->callback([o] { throw CLI::RuntimeError(run_as_identity("ctl", [&] { return run_ctl(*o); })); });
 }
 
 }  // namespace swiftlet::tools

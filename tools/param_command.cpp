@@ -3,6 +3,7 @@
 #include "common/dds_node.hpp"
 #include "common/params.hpp"
 #include "common/time.hpp"
+#include "tools/keystore_option.hpp"
 
 #include <unistd.h>
 
@@ -13,8 +14,8 @@
 namespace swiftlet::tools {
 
 std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::ParamOp op, const std::string& key,
-                                   const std::string& value, double timeout_s) {
-  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, ""});
+                                   const std::string& value, double timeout_s, const Credentials& credentials) {
+  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, "", -1, true, credentials});
   auto requests = node.publisher(topics::kParamRequest);
   auto replies = node.subscriber(topics::kParamReply, 64);
   msg::ParamRequest r;
@@ -51,6 +52,7 @@ struct ParamOptions {
   bool set = false;
   int domain = -1;
   double timeout_s = 5.0;
+  ToolIdentity identity;
 };
 
 int run_param(const ParamOptions& o) {
@@ -62,7 +64,8 @@ int run_param(const ParamOptions& o) {
     return params::kParamErrorExitCode;
   }
   const int domain = o.domain >= 0 ? o.domain : domain_from_env(0);
-  const auto answer = ask(domain, component, o.set ? msg::PARAM_SET : msg::PARAM_GET, key, o.value, o.timeout_s);
+  const auto answer = ask(domain, component, o.set ? msg::PARAM_SET : msg::PARAM_GET, key, o.value, o.timeout_s,
+                          o.identity.credentials());
   if (!answer) {
     std::cerr << "param: no answer from component '" << component << "' on DDS domain " << domain << " within "
               << o.timeout_s << " s\n";
@@ -90,11 +93,12 @@ void add_param_command(CLI::App& app) {
   for (auto* c : {get, set}) {
     c->add_option("--domain", o->domain, "DDS domain id (default: SWIFTLET_DOMAIN or 0)")->check(CLI::Range(0, 232));
     c->add_option("--timeout", o->timeout_s, "s to wait for the answer")->check(CLI::Range(0.1, 600.0));
+    add_keystore_option(c, o->identity);
   }
-  get->callback([o] { throw CLI::RuntimeError(run_param(*o)); });
+  get->callback([o] { throw CLI::RuntimeError(run_as_identity("param", [&] { return run_param(*o); })); });
   set->callback([o] {
     o->set = true;
-    throw CLI::RuntimeError(run_param(*o));
+    throw CLI::RuntimeError(run_as_identity("param", [&] { return run_param(*o); }));
   });
 }
 

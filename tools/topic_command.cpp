@@ -2,6 +2,7 @@
 
 #include "common/dds_node.hpp"
 #include "common/signals.hpp"
+#include "tools/keystore_option.hpp"
 #include "tools/topic/echo_yaml.hpp"
 #include "tools/topic/monitor.hpp"
 #include "tools/topic/topic_list.hpp"
@@ -39,6 +40,7 @@ struct TopicOptions {
   int count = 0;  // reports (hz, delay) before exiting; 0: until Ctrl-C
   double wait_s = 1.5;
   bool once = false;
+  ToolIdentity identity;
 };
 
 int resolve_domain(const TopicOptions& o) {
@@ -98,7 +100,7 @@ template <class F>
 void run_verb(F&& body) {
   int rc = 0;
   try {
-    rc = body();
+    rc = run_as_identity("swiftlet topic", body);
   } catch (const UsageError& e) {
     std::cerr << "swiftlet topic: " << e.what() << "\n";
     rc = 2;
@@ -152,7 +154,7 @@ void print_incompatible(const std::string& topic, int incompatible) {
 int run_list(const TopicOptions& o) {
   const int domain = resolve_domain(o);
   std::vector<NamedProfile> profiles;
-  const auto endpoints = discover_endpoints(domain, resolve_qos(o), o.wait_s, &profiles);
+  const auto endpoints = discover_endpoints(domain, resolve_qos(o), o.wait_s, &profiles, o.identity.credentials());
   const auto rows = summarize_topics(endpoints, profiles);
   if (rows.empty()) {
     std::fprintf(stdout, "no topics discovered on domain %d in %g s\n", domain, o.wait_s);
@@ -169,7 +171,7 @@ int watch_topic(const TopicOptions& o, Watch&& watch) {
   const KnownTopic& t = require_topic(o.topic);
   StopFlag stop;
   ShutdownSignals signals([&](int) { stop.set(); });
-  MonitorParticipant participant(resolve_domain(o), resolve_qos(o));
+  MonitorParticipant participant(resolve_domain(o), resolve_qos(o), nullptr, o.identity.credentials());
   return with_topic_type(t, [&](auto tag) { return watch(t, participant, stop, tag); });
 }
 
@@ -285,6 +287,7 @@ int run_echo(const TopicOptions& o) {
 void add_common(CLI::App* cmd, const std::shared_ptr<TopicOptions>& o) {
   cmd->add_option("--domain", o->domain, "DDS domain id (default: SWIFTLET_DOMAIN, else 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--qos", o->qos_file, "Fast DDS QoS profiles file (default: SWIFTLET_QOS_FILE, else deploy/dds/swiftlet_qos.xml)");
+  add_keystore_option(cmd, o->identity);
 }
 
 void add_topic_arg(CLI::App* cmd, const std::shared_ptr<TopicOptions>& o) {

@@ -7,16 +7,26 @@ namespace swiftlet::tools {
 
 namespace dds = eprosima::fastdds::dds;
 
-MonitorParticipant::MonitorParticipant(int domain, const std::string& qos_file, dds::DomainParticipantListener* listener)
-    : profiles_(load_named_profiles(qos_file)) {
+MonitorParticipant::MonitorParticipant(int domain, const std::string& qos_file, dds::DomainParticipantListener* listener,
+                                       const Credentials& credentials)
+    : credentials_(credentials), profiles_(load_named_profiles(qos_file)) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos pqos;
   if (factory->get_participant_qos_from_profile("swiftlet_participant", pqos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error(qos_file + ": participant profile 'swiftlet_participant' is missing");
   }
   pqos.name("swiftlet-topic");
+  if (credentials_.secured()) {
+    check_credentials(credentials_);
+    for (const auto& [key, value] : security_properties(credentials_)) pqos.properties().properties().emplace_back(key, value);
+  }
   participant_ = factory->create_participant(domain, pqos, listener,
                                              listener ? dds::StatusMask::all() : dds::StatusMask::none());
+  if (!participant_ && credentials_.secured()) {
+    throw KeystoreError("cannot create a DDS participant on domain " + std::to_string(domain) + " as enclave '" +
+                        credentials_.enclave + "' of keystore " + credentials_.keystore +
+                        ": Fast DDS refused its identity or permissions (see its log above)");
+  }
   if (!participant_) throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain));
 }
 

@@ -3,6 +3,7 @@
 // its writers: best effort, volatile (transient-local for state topics), keep last, no deadline,
 // and the ownership kind of the topic's profile (it must equal the writer's for a reader to match).
 
+#include "common/dds_security.hpp"
 #include "common/messages.hpp"
 #include "tools/topic/qos_profile.hpp"
 
@@ -30,9 +31,11 @@ namespace swiftlet::tools {
 /// it discovers and is forgotten as fast as the components.
 class MonitorParticipant {
  public:
-  /// Throws std::runtime_error when the QoS file or the participant cannot be set up.
+  /// Throws std::runtime_error when the QoS file or the participant cannot be set up, and
+  /// KeystoreError when credentials are given and refused. Secured, data sharing is off.
   MonitorParticipant(int domain, const std::string& qos_file,
-                     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+                     eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
+                     const Credentials& credentials = {});
   ~MonitorParticipant();
   MonitorParticipant(const MonitorParticipant&) = delete;
   MonitorParticipant& operator=(const MonitorParticipant&) = delete;
@@ -40,9 +43,11 @@ class MonitorParticipant {
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
   /// swiftlet's profiles as read from the QoS file (for profile inference).
   const std::vector<NamedProfile>& profiles() const { return profiles_; }
+  const Credentials& credentials() const { return credentials_; }
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  Credentials credentials_;
   std::vector<NamedProfile> profiles_;
 };
 
@@ -59,7 +64,7 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
 
   MonitorReader(MonitorParticipant& participant, const std::string& topic, bool exclusive_ownership,
                 bool late_joiner, Callback cb)
-      : participant_(participant.get()), callback_(std::move(cb)) {
+      : participant_(participant.get()), credentials_(participant.credentials()), callback_(std::move(cb)) {
     namespace dds = eprosima::fastdds::dds;
     dds::TypeSupport type(new typename TypeSupportOf<T>::type());
     type->setName(TypeSupportOf<T>::name);
@@ -69,13 +74,19 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
     topic_ = participant_->create_topic(topic, TypeSupportOf<T>::name, dds::TOPIC_QOS_DEFAULT);
     subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     if (!topic_ || !subscriber_) throw std::runtime_error("cannot create topic '" + topic + "'");
-    readers_[0] = subscriber_->create_datareader(topic_, monitor_reader_qos(exclusive_ownership, late_joiner), this);
+    auto qos_of = [&](bool exclusive) {
+      dds::DataReaderQos qos = monitor_reader_qos(exclusive, late_joiner);
+      if (credentials_.secured()) qos.data_sharing().off();  // Fast DDS: no data sharing under security
+      return qos;
+    };
+    readers_[0] = subscriber_->create_datareader(topic_, qos_of(exclusive_ownership), this);
+    if (!readers_[0] && credentials_.secured()) throw NotPermitted(not_permitted_message(credentials_, "subscribe", topic));
     if (!readers_[0]) throw std::runtime_error("cannot create a reader on '" + topic + "'");
     // Command topics are exclusive in real time and shared in lockstep (the _lockstep profiles),
     // and ownership kind must match: a second, shared reader sees a lockstep launch. A writer
     // matches one of the two, so no sample arrives twice.
     if (exclusive_ownership) {
-      readers_[1] = subscriber_->create_datareader(topic_, monitor_reader_qos(false, late_joiner), this);
+      readers_[1] = subscriber_->create_datareader(topic_, qos_of(false), this);
       if (!readers_[1]) throw std::runtime_error("cannot create a reader on '" + topic + "'");
     }
   }
@@ -117,6 +128,7 @@ class MonitorReader final : public eprosima::fastdds::dds::DataReaderListener {
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_;
+  Credentials credentials_;
   Callback callback_;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -157,11 +157,11 @@ std::string format_topic_table(const std::vector<TopicRow>& rows) {
 }
 
 std::vector<DiscoveredEndpoint> discover_endpoints(int domain, const std::string& qos_file, double wait_s,
-                                                   std::vector<NamedProfile>* profiles) {
+                                                   std::vector<NamedProfile>* profiles, const Credentials& credentials) {
   Collector collector;
   std::vector<DiscoveredEndpoint> found;
   {
-    MonitorParticipant participant(domain, qos_file, &collector);
+    MonitorParticipant participant(domain, qos_file, &collector, credentials);
     if (profiles) *profiles = participant.profiles();
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
     found = collector.endpoints();

@@ -2,6 +2,7 @@
 // `swiftlet topic list`: every topic on a domain from Fast DDS builtin discovery.
 // It only listens to discovery: no reader or writer of any swiftlet topic.
 
+#include "common/dds_security.hpp"
 #include "tools/topic/qos_profile.hpp"
 
 #include <string>
@@ -35,8 +36,10 @@ std::vector<TopicRow> summarize_topics(const std::vector<DiscoveredEndpoint>& en
 std::string format_topic_table(const std::vector<TopicRow>& rows);
 
 /// Listens on domain for wait_s seconds and returns every user endpoint it discovered, except
-/// the tool's own.
+/// the tool's own; with credentials, as their enclave (a secured domain shows nothing to an
+/// unsecured participant).
 std::vector<DiscoveredEndpoint> discover_endpoints(int domain, const std::string& qos_file, double wait_s,
-                                                   std::vector<NamedProfile>* profiles);
+                                                   std::vector<NamedProfile>* profiles,
+                                                   const Credentials& credentials = {});
 
 }  // namespace swiftlet::tools
