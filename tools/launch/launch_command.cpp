@@ -36,6 +36,10 @@ void add_launch_command(CLI::App& app) {
       ->check(cpu_list_error);
   cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")
       ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--secure", o->secure,
+                  "run every process with its own DDS-Security identity from this keystore (swiftlet keys create "
+                  "DIR --scenario ...; docs/security.md); overrides the scenario's secure:")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([o] { throw CLI::RuntimeError(run_launch(*o)); });
 }
 

@@ -290,6 +290,13 @@ void Launcher::fly(Node& node) {
   supervisor_.start_all();
   const bool discovered = wait_for_health(topics);
   if (!discovered) end("aborted", "not every component published its health within 30 s");
+  if (discovered && !plan_.lockstep) {
+    // Start-up time to all-discovered: what security costs a run before it flies (docs/security.md).
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "every component's health %.2f s after the first start",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count());
+    events_.add("discovered", detail);
+  }
   bool go = false;
   {
     std::lock_guard lock(mutex_);
@@ -331,13 +338,15 @@ int Launcher::run() {
   prepare_run_directory(plan_);
   if (!quiet_) {
     std::cerr << "launch: " << plan_.scenario.name << " (" << (plan_.lockstep ? "lockstep" : "real time")
-              << (plan_.compose ? ", composed in one process" : "") << ", " << plan_.scenario.controller << ", seed "
+              << (plan_.compose ? ", composed in one process" : "")
+              << (plan_.keystore.empty() ? "" : ", secured by " + plan_.keystore) << ", " << plan_.scenario.controller << ", seed "
               << plan_.scenario.seed << ") on DDS domain " << plan_.domain << " -> " << report::display_path(plan_.out_dir)
               << "\n";
   }
   ShutdownSignals signals([this](int) { end("interrupted", "SIGINT/SIGTERM to the launcher"); });
   {
-    Node node(NodeOptions{"launcher", plan_.domain, "", 0, /*data_sharing=*/!plan_.compose});
+    Node node(NodeOptions{"launcher", plan_.domain, "", 0, /*data_sharing=*/!plan_.compose,
+                          Credentials{plan_.keystore, plan_.keystore.empty() ? "" : "launcher"}});
     fly(node);
   }
   supervisor_.end_all();
@@ -375,12 +384,20 @@ int run_launch(const LaunchOptions& options) {
     const int domain = choose_domain(options);
     const std::string out_dir = default_out_dir(s, options);
     const RunPlan plan = make_run_plan(std::move(s), options, domain, out_dir);
+    // Every enclave checked before anything starts: a refused one names its file here, not in
+    // the log of a component that died at start.
+    for (const auto& e : plan.keystore.empty() ? std::vector<std::string>{} : enclaves_of(plan)) {
+      check_credentials(Credentials{plan.keystore, e});
+    }
     if (plan.scenario.hosts.split()) enter_ground_host(plan);
     if (plan.scenario.discovery == "server") ::setenv("ROS_DISCOVERY_SERVER", plan.scenario.discovery_server.c_str(), 1);
     return Launcher(plan, options).run();
   } catch (const params::ParamError& e) {
     std::cerr << "launch: " << e.what() << "\n";
     return params::kParamErrorExitCode;
+  } catch (const KeystoreError& e) {
+    std::cerr << "launch: " << e.what() << "\n";
+    return kNotPermittedExitCode;
   } catch (const std::exception& e) {
     std::cerr << "launch: " << e.what() << "\n";
     return 1;

@@ -25,6 +25,7 @@ struct LaunchOptions {
   std::string cpus;                      // CPU list for every component but the recorder (empty: any)
   bool compose = false;                  // components on threads of the launcher, not processes
   bool report = true;                    // false: metrics.json only, no plots or report.html
+  std::string secure;                    // DDS-Security keystore (overrides the scenario's secure:); empty: the scenario's
 };
 
 /// Runs a scenario end to end and returns the exit code: 0 when it completed and every

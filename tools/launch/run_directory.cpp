@@ -91,6 +91,7 @@ int finish_run_directory(const RunPlan& plan, const RunSummary& summary, bool qu
     rec.set_meta("scenario", s.name);
     rec.set_meta("mode", plan.lockstep ? "lockstep" : "realtime");
     rec.set_meta("deployment", plan.compose ? "composed" : "processes");
+    rec.set_meta("secured", plan.keystore.empty() ? "false" : "true");
     rec.set_meta("controller", s.controller);
     rec.set_meta("seed", std::to_string(s.seed));
     rec.set_meta("outcome", outcome);

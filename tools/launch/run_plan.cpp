@@ -1,6 +1,7 @@
 #include "tools/launch/run_plan.hpp"
 
 #include "common/dds_node.hpp"
+#include "common/dds_security.hpp"
 #include "common/domain_ports.hpp"
 #include "common/params.hpp"
 #include "common/paths.hpp"
@@ -240,6 +241,7 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
   if (const auto it = plan.cli_sets.find(c.name); it != plan.cli_sets.end()) {
     for (const auto& kv : it->second) set(kv);
   }
+  if (!plan.keystore.empty()) a.insert(a.end(), {"--keystore", plan.keystore, "--enclave", c.name});
   if (pc.role->real_time_scheduled) {
     if (o.rt_priority > 0) {
       a.insert(a.end(), {"--rt-priority", std::to_string(o.rt_priority + (o.rt_chain ? pc.role->pipeline_stage : 0))});
@@ -318,6 +320,40 @@ std::string RunPlan::configured(const ComponentSpec& c, const std::string& key) 
   return value;
 }
 
+namespace {
+
+// A secured run: the keystore exists, the run is one of processes (on threads of one process
+// every component could read every other's private key, so an identity would separate nothing),
+// and every process of the run has its enclave.
+void plan_security(RunPlan& plan, const LaunchOptions& o) {
+  const std::string& dir = o.secure.empty() ? plan.scenario.secure : o.secure;
+  if (dir.empty()) return;
+  const std::string where = o.secure.empty() ? plan.scenario.path + ": key 'secure'" : "--secure";
+  if (!fs::is_directory(dir)) {
+    throw ParamError(where + ": " + dir + " is no keystore directory; make one with: swiftlet keys create " + dir +
+                     " --scenario " + plan.scenario.path);
+  }
+  if (plan.compose) {
+    throw ParamError(where + ": a secured run needs processes (one identity per process); drop --compose");
+  }
+  plan.keystore = fs::absolute(dir).lexically_normal().string();
+  const auto have = keystore_enclaves(plan.keystore);
+  for (const auto& e : enclaves_of(plan)) {
+    if (!std::binary_search(have.begin(), have.end(), e)) {
+      throw ParamError(where + ": keystore " + dir + " has no enclave '" + e + "' for this scenario's process '" + e +
+                       "'; make a keystore for it: swiftlet keys create NEW_DIR --scenario " + plan.scenario.path);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> enclaves_of(const RunPlan& plan) {
+  std::vector<std::string> names{"launcher"};
+  for (const auto& c : plan.scenario.components) names.push_back(c.name);
+  return names;
+}
+
 RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std::string& out_dir) {
   RunPlan plan;
   apply_options(s, plan, o);
@@ -341,6 +377,7 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
   plan.domain = domain;
   plan.out_dir = fs::absolute(out_dir).lexically_normal().string();
   plan.logs_dir = plan.out_dir + "/logs";
+  plan_security(plan, o);
   for (const auto& c : sc.components) plan.components.push_back(plan_component(c, plan, o));
   if (sc.discovery == "server") {
     if (discovery_server_executable().empty()) {

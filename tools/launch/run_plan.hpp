@@ -62,6 +62,9 @@ struct RunPlan {
   /// discovery: server: the Fast DDS discovery server's command line (on the ground host),
   /// started before the components; empty with multicast discovery.
   std::vector<std::string> discovery_argv;
+  /// Secured runs: the keystore (absolute); every process runs as the enclave of its instance
+  /// name, the launcher as "launcher". Empty: unsecured.
+  std::string keystore;
 
   const PlannedComponent* find(const std::string& name) const;
   /// The value a component is given for a dotted key (its parameter file, then the scenario's
@@ -80,6 +83,9 @@ std::string netns_dir();
 std::string discovery_server_executable();
 /// The ip tool of iproute2 (an absolute path, for execv), or "" when it is not installed.
 std::string ip_executable();
+
+/// The enclave names a secured run needs: every component's, and the launcher's.
+std::vector<std::string> enclaves_of(const RunPlan& plan);
 
 /// The DDS domain of a launch: --domain, else SWIFTLET_DOMAIN, else one derived from the pid.
 int choose_domain(const LaunchOptions& o);

@@ -223,7 +223,7 @@ Scenario load_scenario(const std::string& path) {
   only_keys(root,
             {"description", "vehicle", "mode", "seed", "controller", "flightplan", "end", "timeout_s", "settle_s",
              "crash_speed_mps", "arena", "components", "faults", "expect", "transport", "record", "hosts", "discovery",
-             "discovery_server"},
+             "discovery_server", "secure"},
             path);
   Scenario s;
   s.path = path;
@@ -265,6 +265,7 @@ Scenario load_scenario(const std::string& path) {
                        "' is not allowed; allowed: IPv4:PORT, e.g. 10.77.0.1:11811");
     }
   }
+  s.secure = get<std::string>(root, "secure", path, "a keystore directory (swiftlet keys create)", "");
   read_components(root, path, s);
   read_faults(root, path, s);
   read_expectations(root, path, s);

@@ -70,6 +70,7 @@ struct Scenario {
   std::vector<ComponentSpec> components;
   std::vector<Fault> faults;
   std::vector<Expectation> expect;
+  std::string secure;                  // DDS-Security keystore every process runs with (docs/security.md); empty: unsecured
   bool record_mcap = false;            // record.mcap: also write recording.mcap at the end (docs/mcap.md)
 
   const ComponentSpec* find(const std::string& component) const;

@@ -339,6 +339,7 @@ void add_run_keys(json& m, const RunData& run) {
   m["seed"] = parse_number<std::uint64_t>(meta("seed", "0"));
   m["wall_time_s"] = parse_number<double>(meta("wall_time_s", "0"));
   m["deployment"] = meta("deployment", "processes");
+  m["secured"] = meta("secured", "false") == "true";
   // The flight alone, from the launcher's first step to its last: no start-up, discovery or
   // shutdown, so stepping_sim_s / stepping_wall_s is the lockstep real-time factor.
   m["stepping_wall_s"] = parse_number<double>(meta("stepping_wall_s", "0"));
