@@ -216,3 +216,25 @@ set_tests_properties(scenario.hosts PROPERTIES LABELS scenario TIMEOUT 240 RUN_S
 
 # Last, so that every flight of this folder leaves out the time-optimal gap.
 swiftlet_flights_without_gap()
+
+# DDS-Security (docs/security.md). The keystore and the refusal of bad credentials at start,
+# then the attacks of issue 17 on a secured real-time rectangle (refused, the flight completes)
+# and on an unsecured one (they succeed: the threat the secured mode closes).
+swiftlet_pool_domain(domain)
+add_test(NAME integration.security.keystore
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/keys.sh $<TARGET_FILE:swiftlet_cli> ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+    ${CMAKE_BINARY_DIR}/test-runs/keys ${domain})
+set_tests_properties(integration.security.keystore PROPERTIES LABELS integration TIMEOUT 300)
+swiftlet_domain_lock(integration.security.keystore ${domain})
+
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE swiftlet_common swiftlet_warnings swiftlet_root_include)
+foreach(mode secured unsecured)
+  swiftlet_pool_domain(domain)
+  add_test(NAME scenario.security.${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_flight.sh ${mode} $<TARGET_FILE:swiftlet_cli>
+      $<TARGET_FILE:security_probe> ${CMAKE_SOURCE_DIR}/deploy/scenarios/rectangle.yaml
+      ${CMAKE_BINARY_DIR}/test-runs/security-${mode} ${domain})
+  set_tests_properties(scenario.security.${mode} PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE)
+  swiftlet_domain_lock(scenario.security.${mode} ${domain})
+endforeach()
