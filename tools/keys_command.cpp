@@ -15,7 +15,6 @@ struct KeysOptions {
   std::string dir;
   std::string scenario = "scenarios/rectangle.yaml";
   int days = 365;
-  bool sign_pipeline = false;
 };
 
 int run_create(const KeysOptions& o) {
@@ -23,7 +22,6 @@ int run_create(const KeysOptions& o) {
     keys::KeystoreSpec spec;
     spec.identities = keys::identities_of(launch::load_scenario(resolve_deploy_path(o.scenario)));
     spec.valid_days = o.days;
-    spec.pipeline = o.sign_pipeline ? keys::PipelineProtection::Sign : keys::PipelineProtection::Encrypt;
     keys::create_keystore(o.dir, spec);
     std::cout << "keys create: " << o.dir << ": CA and " << spec.identities.size() << " enclaves (";
     for (std::size_t i = 0; i < spec.identities.size(); ++i) std::cout << (i ? ", " : "") << spec.identities[i].enclave;
@@ -51,8 +49,6 @@ void add_keys_command(CLI::App& app) {
   create->add_option("--scenario", o->scenario, "the scenario whose processes get identities (default: rectangle)");
   create->add_option("--days", o->days, "validity of the certificates and permissions, days from now")
       ->check(CLI::Range(1, 36500));
-  create->add_flag("--sign-pipeline", o->sign_pipeline,
-                   "sign the 512 Hz pipeline topics instead of encrypting them (docs/security.md has the cost)");
   create->callback([o] { throw CLI::RuntimeError(run_create(*o)); });
 }
 

@@ -4,7 +4,7 @@
 
 namespace swiftlet::tools {
 
-/// `swiftlet keys create DIR [--scenario FILE] [--days N] [--sign-pipeline]`. Exit codes: 0 made,
+/// `swiftlet keys create DIR [--scenario FILE] [--days N]`. Exit codes: 0 made,
 /// 2 refused (DIR exists, a bad scenario or option), 1 openssl failed.
 void add_keys_command(CLI::App& app);
 
