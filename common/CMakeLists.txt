@@ -6,6 +6,7 @@ target_link_libraries(swiftlet_params INTERFACE swiftlet_root_include yaml-cpp E
 add_library(swiftlet_common STATIC
   component.cpp
   dds_node.cpp
+  dds_security.cpp
   domain_ports.cpp
   executor.cpp
   health.cpp
@@ -14,7 +15,8 @@ add_library(swiftlet_common STATIC
   paths.cpp
   process.cpp
   shm_segments.cpp
-  signals.cpp)
+  signals.cpp
+  topic_access.cpp)
 target_link_libraries(swiftlet_common
   PUBLIC swiftlet_params swiftlet_msgs swiftlet_root_include spdlog::spdlog CLI11::CLI11 Eigen3::Eigen Threads::Threads
   PRIVATE swiftlet_warnings)

@@ -62,6 +62,7 @@ void check_inproc(const launch::RunPlan& plan) {
   const launch::Scenario& s = plan.scenario;
   if (!plan.lockstep) throw ParamError("--inproc flies on simulated time; drop --realtime");
   if (plan.compose) throw ParamError("--inproc and --compose: choose one (--inproc runs without DDS at all)");
+  if (!plan.keystore.empty()) throw ParamError("--inproc and --secure: a secured run secures DDS; --inproc has none");
   if (s.discovery == "server") throw ParamError(s.path + ": discovery: server is DDS discovery; --inproc has no DDS");
   check_faults(plan);  // first: the fault is what a scenario that needs processes is about
   std::map<std::string, std::string> seen;  // executable -> instance name

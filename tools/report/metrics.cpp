@@ -341,6 +341,7 @@ void add_run_keys(json& m, const RunData& run) {
   m["deployment"] = meta("deployment", "processes");
   // "inproc": no DDS was involved (launch --inproc); recordings older than the key were all DDS.
   m["transport"] = meta("transport", "dds");
+  m["secured"] = meta("secured", "false") == "true";
   // The flight alone, from the launcher's first step to its last: no start-up, discovery or
   // shutdown, so stepping_sim_s / stepping_wall_s is the lockstep real-time factor.
   m["stepping_wall_s"] = parse_number<double>(meta("stepping_wall_s", "0"));
