@@ -10,12 +10,13 @@ add_library(swiftlet_guidance STATIC
 )
 target_link_libraries(swiftlet_guidance PUBLIC swiftlet_vehicle Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
-# Waypoint sequencing and flightplan files (yaml-cpp), shared by the node and the launcher.
-add_library(swiftlet_mission STATIC mission.cpp flightplan_file.cpp)
+# Waypoint sequencing, the flightplan rules and flightplan files (yaml-cpp), shared by the node,
+# the launcher and `swiftlet mission`.
+add_library(swiftlet_mission STATIC mission.cpp flightplan_check.cpp flightplan_file.cpp)
 target_link_libraries(swiftlet_mission PUBLIC swiftlet_params Eigen3::Eigen swiftlet_root_include PRIVATE swiftlet_warnings)
 
 # The node's decisions around the controller (components/guidance/supervisor.hpp): no DDS.
-add_library(swiftlet_guidance_supervisor STATIC supervisor.cpp)
+add_library(swiftlet_guidance_supervisor STATIC supervisor.cpp plan_limits.cpp)
 target_link_libraries(swiftlet_guidance_supervisor PUBLIC swiftlet_guidance swiftlet_mission PRIVATE swiftlet_warnings)
 
 swiftlet_component(guidance TARGET swiftlet_guidance_node SOURCES guidance_node.cpp LIBS swiftlet_guidance_supervisor)

@@ -48,8 +48,8 @@ Flightplan load_flightplan(const std::string& path) {
   plan.laps = read<std::uint32_t>(root, "laps", path, "an integer >= 1", 1);
   plan.loop_start = read<std::uint32_t>(root, "loop_start", path, "a waypoint index", 0);
   const YAML::Node wps = root["waypoints"];
-  if (!wps.IsSequence() || wps.size() == 0) throw ParamError(path + ": key 'waypoints' must be a non-empty list");
-  if (wps.size() > 64) throw ParamError(path + ": at most 64 waypoints; allowed: 1 to 64");
+  // An empty or overlong list is left to the rules (flightplan_check.hpp), which name it.
+  if (!wps.IsSequence()) throw ParamError(path + ": key 'waypoints' must be a list of waypoints");
   for (std::size_t i = 0; i < wps.size(); ++i) {
     const std::string where = path + ": waypoints[" + std::to_string(i) + "]";
     const YAML::Node w = wps[i];
@@ -70,7 +70,7 @@ Flightplan load_flightplan(const std::string& path) {
     wp.controller = read<std::string>(w, "controller", where, "one of bangbang, bangbang-comp, pid", "");
     plan.waypoints.push_back(wp);
   }
-  if (const std::string err = plan.validate(); !err.empty()) throw ParamError(path + ": " + err);
+  if (const std::string err = plan.validate(); !err.empty()) throw ParamError(path + ": refused: " + err);
   return plan;
 }
 

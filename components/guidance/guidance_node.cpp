@@ -12,6 +12,7 @@
 #include "components/guidance/mode_msg.hpp"
 #include "components/guidance/controller.hpp"
 #include "components/guidance/flightplan_file.hpp"
+#include "components/guidance/flightplan_msg.hpp"
 #include "components/guidance/guidance_node_params.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/supervisor.hpp"
@@ -25,23 +26,6 @@
 
 namespace swiftlet::guidance {
 namespace {
-
-Flightplan from_msg(const msg::Flightplan& m) {
-  Flightplan p;
-  p.id = m.plan_id();
-  p.laps = m.laps();
-  p.loop_start = m.loop_start();
-  for (const auto& w : m.waypoints()) {
-    Waypoint wp;
-    wp.p_W = to_eigen(w.p_W());
-    wp.speed_mps = w.speed_mps();
-    wp.acceptance_radius_m = w.acceptance_radius_m();
-    wp.heading_rad = w.heading_rad();
-    wp.controller = w.controller();
-    p.waypoints.push_back(wp);
-  }
-  return p;
-}
 
 // The parameters with the guidance model built from the vehicle file (and the deliberate model
 // error of guidance.model), and bangbang-comp's transition fit: explicit guidance.compensation
@@ -110,6 +94,7 @@ SupervisorParams supervisor_params(const GuidanceNodeParams& p) {
   sp.guidance = p.guidance;
   sp.mission = p.mission;
   sp.untrusted = p.untrusted;
+  sp.geofence = p.geofence;
   sp.state_timeout_s = p.state_timeout_s;
   sp.peer_wait_s = p.peer_wait_s;
   return sp;
@@ -151,7 +136,9 @@ class GuidanceNode {
     if (!p.flightplan_file.empty()) {
       Flightplan plan = load_flightplan(resolve_deploy_path(p.flightplan_file));
       check_compensation_available(plan, p_);
-      supervisor_.offer_plan(std::move(plan));
+      if (const PlanCheck c = supervisor_.offer_plan(std::move(plan)); !c.ok()) {
+        throw params::ParamError(p.flightplan_file + ": refused: " + c.message);
+      }
     }
     state_sub_ = ctx.node.subscriber(topics::kState);
     plan_sub_ = ctx.node.subscriber(topics::kFlightplan);
@@ -176,13 +163,24 @@ class GuidanceNode {
   }
 
  private:
+  // A refused plan is counted by its rule and reported in the status and the health; the plan
+  // flown (or none) stays.
   void take_flightplans() {
     plan_sub_->drain([&](const msg::Flightplan& m) {
-      if (const std::string err = supervisor_.offer_plan(from_msg(m)); !err.empty()) {
-        ctx_.node.drops().add(topics::kFlightplan, "invalid");
-        ctx_.log->error("{}: flightplan {} rejected: {}", topics::kFlightplan.name, m.plan_id(), err);
+      if (const PlanCheck c = supervisor_.offer_plan(guidance::from_msg(m)); !c.ok()) {
+        ++plans_refused_;
+        refused_plan_id_ = m.plan_id();
+        refusal_ = c.message;
+        ctx_.node.drops().add(topics::kFlightplan, std::string(to_string(c.rule)));
+        ctx_.log->error("{}: flightplan {} refused: {}", topics::kFlightplan.name, m.plan_id(), c.message);
       }
     });
+  }
+
+  // The health detail, with the last refusal after it.
+  std::string with_refusal(const std::string& detail) const {
+    if (plans_refused_ == 0) return detail;
+    return detail + "; refused flightplan " + std::to_string(refused_plan_id_) + ": " + refusal_;
   }
 
   // The newest status of another guidance (a hot standby flying the same flightplan).
@@ -216,7 +214,9 @@ class GuidanceNode {
       case StepResult::Stale: ctx_.health.set(msg::HEALTH_DEGRADED, "estimator/state stale: no setpoints"); return;
       case StepResult::Repeated: return;  // each estimate once
       case StepResult::InvalidState: ctx_.node.drops().add(topics::kState, "nan"); return;
-      case StepResult::WaitingForPlan: ctx_.health.set(msg::HEALTH_STARTING, "waiting for mission/flightplan"); return;
+      case StepResult::WaitingForPlan:
+        ctx_.health.set(msg::HEALTH_STARTING, with_refusal("waiting for mission/flightplan"));
+        return;
       case StepResult::Command: break;
     }
     publish_setpoint(now_ns, state, step);
@@ -241,6 +241,11 @@ class GuidanceNode {
     }
     if (ev.landing_started) ctx_.log->warn("estimate not trusted for {:.1f} s: landing", ev.held_s);
     if (ev.trust_returned) ctx_.log->info("estimate trusted again after {:.2f} s: resuming the flightplan", ev.held_s);
+    if (ev.geofence_hold_started) {
+      const Eigen::Vector3d& p = supervisor_.hold_p_W();
+      ctx_.log->warn("geofence: the stop point reaches the fence; braking to hold at ({:.2f}, {:.2f}, {:.2f})", p.x(),
+                     p.y(), p.z());
+    }
   }
 
   void publish_setpoint(std::int64_t now_ns, const msg::StateEstimate& state, const Step& step) {
@@ -264,13 +269,14 @@ class GuidanceNode {
     const Mission& mission = *supervisor_.mission();
     const bool bang = s.mode == Mode::Accelerate || s.mode == Mode::Transition || s.mode == Mode::Brake;
     const bool landing = step.supervision == Supervision::Landing, holding = step.supervision == Supervision::Holding;
+    const bool fence = step.supervision == Supervision::GeofenceHold;
     msg::GuidanceStatus st;
     st.stamp_ns(state.stamp_ns());
     st.origin_ns(state.origin_ns());
     st.controller(std::string(step.controller));
     st.writer(ctx_.node.name().substr(0, 31));
     st.estimate_writer(state.writer());
-    st.mode(landing ? msg::GUIDANCE_LAND : holding ? msg::GUIDANCE_HOLD : to_msg(s.mode));
+    st.mode(landing ? msg::GUIDANCE_LAND : holding || fence ? msg::GUIDANCE_HOLD : to_msg(s.mode));
     st.plan_id(mission.plan().id);
     st.waypoint_index(static_cast<std::uint32_t>(mission.index()));
     st.lap(mission.lap());
@@ -282,7 +288,13 @@ class GuidanceNode {
     st.lateral_angle_rad(bang ? s.lateral_angle_rad : std::nan(""));
     st.evaluations(static_cast<std::uint32_t>(s.evaluations));
     st.solve_time_ns(static_cast<std::uint64_t>(solve_ns));
-    st.reason(landing ? "untrusted-landing" : holding ? "untrusted-hold" : std::string(to_string(s.reason)).substr(0, 31));
+    st.reason(landing   ? "untrusted-landing"
+              : holding ? "untrusted-hold"
+              : fence   ? "geofence-hold"
+                        : std::string(to_string(s.reason)).substr(0, 31));
+    st.plans_refused(plans_refused_);
+    st.refused_plan_id(refused_plan_id_);
+    st.refusal(refusal_.substr(0, 127));
     status_pub_->publish(st);
   }
 
@@ -292,8 +304,11 @@ class GuidanceNode {
       case Supervision::Holding:
         ctx_.health.set(msg::HEALTH_FAILSAFE, "estimate not trusted (mocap outage): holding position");
         return;
+      case Supervision::GeofenceHold:
+        ctx_.health.set(msg::HEALTH_FAILSAFE, with_refusal("geofence: braked to hold inside the fence"));
+        return;
       case Supervision::Flying:
-        ctx_.health.set(msg::HEALTH_OK, supervisor_.mission()->done() ? "flightplan done: holding the last waypoint" : "flying");
+        ctx_.health.set(msg::HEALTH_OK, with_refusal(supervisor_.mission()->done() ? "flightplan done: holding the last waypoint" : "flying"));
         return;
     }
   }
@@ -310,6 +325,9 @@ class GuidanceNode {
   std::mutex peer_mutex_;
   bool listening_ = false;                // guarded by peer_mutex_ where the callback reads it
   std::optional<PeerProgress> heard_;     // guarded by peer_mutex_: newest progress of a peer
+  std::uint32_t plans_refused_ = 0;       // flightplans refused on mission/flightplan
+  std::uint32_t refused_plan_id_ = 0;     // plan_id of the last one refused
+  std::string refusal_;                   // its rule and why (PlanCheck::message)
 };
 
 }  // namespace

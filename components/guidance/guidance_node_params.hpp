@@ -2,6 +2,7 @@
 // The guidance process's parameter file (components/guidance/guidance_node.cpp): the
 // controllers' and the supervisor's keys and how the node feeds them. Declarations only, no DDS.
 #include "common/loop_params.hpp"
+#include "components/guidance/flightplan_check.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/params.hpp"
 #include "components/guidance/supervisor.hpp"
@@ -23,6 +24,7 @@ struct GuidanceNodeParams {
   double peer_wait_s = 0.0;               // s, how long a starting guidance listens for a peer's progress (hot standby)
   MissionParams mission;
   UntrustedParams untrusted;
+  GeofenceParams geofence;                // the launcher passes the scenario's arena unless this is given
   GuidanceParams guidance;
 
   template <class V>
@@ -45,6 +47,7 @@ struct GuidanceNodeParams {
              "to continue at its waypoint (a restarted hot standby) instead of starting over; 0: never");
     v.group("mission", mission);
     v.group("untrusted", untrusted);
+    v.group("geofence", geofence);
     v.group("guidance", guidance);
   }
 };

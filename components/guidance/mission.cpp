@@ -1,30 +1,12 @@
 #include "components/guidance/mission.hpp"
 
+#include "components/guidance/flightplan_check.hpp"
+
 #include <cmath>
 
 namespace swiftlet::guidance {
 
-std::string Flightplan::validate() const {
-  if (laps < 1) return "laps must be at least 1";
-  if (waypoints.empty()) return "the flightplan has no waypoints";
-  if (loop_start >= waypoints.size()) return "loop_start must index a waypoint (0 to " + std::to_string(waypoints.size() - 1) + ")";
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const Waypoint& w = waypoints[i];
-    const std::string at = "waypoint " + std::to_string(i) + ": ";
-    if (!w.p_W.allFinite()) return at + "position is not finite";
-    if (!(std::isfinite(w.speed_mps) && w.speed_mps >= 0.0 && w.speed_mps <= 30.0)) {
-      return at + "speed_mps must be in [0, 30]";
-    }
-    if (!(std::isfinite(w.acceptance_radius_m) && w.acceptance_radius_m > 0.0 && w.acceptance_radius_m <= 10.0)) {
-      return at + "acceptance_radius_m must be in (0, 10]";
-    }
-    if (std::isinf(w.heading_rad)) return at + "heading must be finite or NaN (keep)";
-    if (!w.controller.empty() && w.controller != "bangbang" && w.controller != "bangbang-comp" && w.controller != "pid") {
-      return at + "controller '" + w.controller + "' is not allowed; allowed: bangbang, bangbang-comp, pid";
-    }
-  }
-  return {};
-}
+std::string Flightplan::validate() const { return check_flightplan(*this, PlanLimits{}).message; }
 
 Mission::Mission(Flightplan plan, const MissionParams& params, const Eigen::Vector3d& p_start_W)
     : plan_(std::move(plan)), params_(params), leg_start_(p_start_W) {}

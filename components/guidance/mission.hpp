@@ -24,7 +24,7 @@ struct Flightplan {
   std::uint32_t laps = 1;                         // passes over waypoints[loop_start:], >= 1
   std::uint32_t loop_start = 0;                   // laps restart here; earlier waypoints (take-off) fly once
   std::vector<Waypoint> waypoints;
-  /// "" when usable, else what is wrong (naming the waypoint index and field).
+  /// "" when usable, else what is wrong: check_flightplan (flightplan_check.hpp) without limits.
   std::string validate() const;
 };
 

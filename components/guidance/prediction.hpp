@@ -66,4 +66,11 @@ struct Segment {
 /// (1 - e^{-kT}) / k (s), via expm1 so that it keeps full precision for small k T.
 inline double drag_horizon_s(double k_per_s, double t_s) { return -std::expm1(-k_per_s * t_s) / k_per_s; }
 
+/// m, the distance to rest from speed v_mps under a full brake: m v' = -F - Cd v, so with a = F / m
+/// and k = Cd / m, d = v / k - (a / k^2) ln(1 + k v / a) (v^2 / 2a without drag).
+inline double braking_distance_m(double v_mps, double accel_mps2, double k_per_s) {
+  if (k_per_s <= 0.0) return v_mps * v_mps / (2.0 * accel_mps2);
+  return v_mps / k_per_s - accel_mps2 / (k_per_s * k_per_s) * std::log1p(k_per_s * v_mps / accel_mps2);
+}
+
 }  // namespace swiftlet::guidance

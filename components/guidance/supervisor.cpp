@@ -1,6 +1,7 @@
 #include "components/guidance/supervisor.hpp"
 
 #include "common/time.hpp"
+#include "components/guidance/plan_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,8 @@ Target target_of(const Waypoint& w) {
 
 }  // namespace
 
-Supervisor::Supervisor(const SupervisorParams& params) : p_(params), listening_(params.peer_wait_s > 0.0) {
+Supervisor::Supervisor(const SupervisorParams& params)
+    : p_(params), limits_(plan_limits(params.guidance, params.geofence)), listening_(params.peer_wait_s > 0.0) {
   for (const char* variant : {"bangbang", "bangbang-comp", "pid"}) {
     GuidanceParams gp = p_.guidance;
     gp.controller = variant;
@@ -33,8 +35,8 @@ Supervisor::Supervisor(const SupervisorParams& params) : p_(params), listening_(
   }
 }
 
-std::string Supervisor::offer_plan(Flightplan plan) {
-  if (std::string err = plan.validate(); !err.empty()) return err;
+PlanCheck Supervisor::offer_plan(Flightplan plan) {
+  if (PlanCheck c = check_flightplan(plan, limits_); !c.ok()) return c;
   if (mission_ && mission_->plan().id == plan.id) return {};
   pending_ = std::move(plan);
   return {};
@@ -66,6 +68,7 @@ void Supervisor::start_mission(const Eigen::Vector3d& p_WB, StepEvents& events) 
   mission_.emplace(std::move(*pending_), p_.mission, p_WB);
   pending_.reset();
   reset_controllers();
+  fence_hold_ = false;
   events.started_plan = true;
   if (peer_ && peer_->plan_id == mission_->plan().id) {
     events.peer_writer = peer_->writer;
@@ -104,6 +107,26 @@ Controller& Supervisor::hold(const Eigen::Vector3d& p_WB, double yaw_rad, double
   return pid;
 }
 
+Controller* Supervisor::hold_inside_fence(const GuidanceState& gs, Target& target, StepEvents& events) {
+  const GeofenceParams& f = p_.geofence;
+  if (!f.enforce) return nullptr;
+  if (!fence_hold_ && heading_through_fence(gs.p_WB, gs.v_WB_W, p_.guidance, f)) {
+    fence_hold_ = true;
+    // The brake from now, without the reaction allowance: that stays a margin for the tilt reversal.
+    hold_p_W_ = hold_point_inside_W(stop_point_W(gs.p_WB, gs.v_WB_W, p_.guidance, 0.0), f);
+    hold_yaw_rad_ = gs.yaw_rad;
+    reset_controllers();
+    events.geofence_hold_started = true;
+  }
+  if (!fence_hold_) return nullptr;
+  // A rest target at the brake's stop point: bang-bang brakes at once at the tilt limit (its model is
+  // the one the stop point was computed with) and hands over to PID for the hold.
+  target.p_WT = hold_p_W_;
+  target.desired_speed_mps = 0.0;
+  target.heading_rad = hold_yaw_rad_;
+  return controllers_.find("bangbang")->second.get();
+}
+
 Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const std::optional<PeerProgress>& peer) {
   Step s;
   if (ns_to_s(now_ns - e.stamp_ns) > p_.state_timeout_s) {
@@ -129,7 +152,8 @@ Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const st
     s.result = StepResult::WaitingForPlan;
     return s;
   }
-  if (mission_->update(e.p_WB, e.v_WB_W)) {
+  // The mission waits while the fence holds: the hold is not a waypoint reached.
+  if (!fence_hold_ && mission_->update(e.p_WB, e.v_WB_W)) {
     s.events.waypoint_changed = true;
     reset_controllers();
   }
@@ -139,11 +163,14 @@ Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const st
   Controller* chosen = &controller_for(mission_->active());
   if (!e.position_trusted || landing_) {
     chosen = &hold(e.p_WB, gs.yaw_rad, t_s, target, s.events);
-  } else if (holding_) {
-    holding_ = false;
-    s.events.trust_returned = true;
-    s.events.held_s = t_s - hold_since_s_;
-    reset_controllers();
+  } else {
+    if (holding_) {
+      holding_ = false;
+      s.events.trust_returned = true;
+      s.events.held_s = t_s - hold_since_s_;
+      reset_controllers();
+    }
+    if (Controller* fence = hold_inside_fence(gs, target, s.events)) chosen = fence;
   }
   s.out = chosen->update(gs, target, t_s);
   if (landing_) {

@@ -6,6 +6,7 @@
 // clock; the node converts samples in and the Step out.
 
 #include "components/guidance/controller.hpp"
+#include "components/guidance/flightplan_check.hpp"
 #include "components/guidance/mission.hpp"
 #include "components/guidance/params.hpp"
 
@@ -36,6 +37,7 @@ struct SupervisorParams {
   GuidanceParams guidance;         // the controllers; guidance.controller flies legs that name none
   MissionParams mission;
   UntrustedParams untrusted;
+  GeofenceParams geofence;         // flightplans are checked against it; in flight it is held inside
   double state_timeout_s = 0.1;    // s, an estimate older than this gives no command
   double peer_wait_s = 0.0;        // s, how long a first flightplan waits for a peer's progress; 0: never
 };
@@ -65,6 +67,7 @@ enum class Supervision {
   Flying,   // the mission's active waypoint with its leg's controller
   Holding,  // estimate not trusted: PID holds the position where trust was lost
   Landing,  // not trusted for land_after_s: level, open-loop descent at land_rate_mps; never undone
+  GeofenceHold,  // the stop point reached the geofence: braked to rest and held there until a new flightplan
 };
 
 /// Why a step gave no command (or that it gave one).
@@ -86,6 +89,7 @@ struct StepEvents {
   bool hold_started = false;          // trust was lost: holding at hold_p_W()
   bool landing_started = false;       // held for land_after_s: landing
   bool trust_returned = false;        // trust came back before the landing: resuming
+  bool geofence_hold_started = false; // the stop point reached the fence: braking to hold at hold_p_W()
   double held_s = 0.0;                // s held, with landing_started and trust_returned
 };
 
@@ -103,9 +107,13 @@ class Supervisor {
   /// params must be valid (swiftlet::params::check); a flightplan is offered with offer_plan.
   explicit Supervisor(const SupervisorParams& params);
 
-  /// A flightplan to fly from the next step on: "" when taken, else why not (validate()'s
-  /// message). The plan being flown, offered again (a transient-local resend), changes nothing.
-  std::string offer_plan(Flightplan plan);
+  /// A flightplan to fly from the next step on, checked against limits() (flightplan_check.hpp):
+  /// ok() when taken, else the rule it breaks; a refused plan changes nothing (the current one
+  /// is flown on). The plan being flown, offered again (a transient-local resend), changes nothing.
+  PlanCheck offer_plan(Flightplan plan);
+
+  /// What flightplans are checked against: the geofence, the ground, the vehicle's reachable speed.
+  const PlanLimits& limits() const { return limits_; }
 
   /// Whether a peer's progress is still wanted (a flightplan waits to start); once false it stays so.
   bool listening() const { return listening_; }
@@ -116,7 +124,12 @@ class Supervisor {
   Step step(std::int64_t now_ns, const SupervisedEstimate& estimate, const std::optional<PeerProgress>& peer);
 
   const std::optional<Mission>& mission() const { return mission_; }
-  Supervision supervision() const { return landing_ ? Supervision::Landing : holding_ ? Supervision::Holding : Supervision::Flying; }
+  Supervision supervision() const {
+    return landing_ ? Supervision::Landing
+           : holding_ ? Supervision::Holding
+           : fence_hold_ ? Supervision::GeofenceHold
+                         : Supervision::Flying;
+  }
   const Eigen::Vector3d& hold_p_W() const { return hold_p_W_; }
   /// N, the landing's collective thrust: weight less the drag at land_rate_mps (W - Cd v).
   double landing_thrust_n() const;
@@ -129,8 +142,12 @@ class Supervisor {
   /// The untrusted-estimate failsafe: starts the hold (and the landing when due), aims target
   /// at the hold, and returns the controller that flies it.
   Controller& hold(const Eigen::Vector3d& p_WB, double yaw_rad, double t_s, Target& target, StepEvents& events);
+  /// The in-flight geofence: starts the hold when the stop point reaches the fence; while it
+  /// lasts, aims target at the hold and returns bang-bang, which brakes to it at the tilt limit.
+  Controller* hold_inside_fence(const GuidanceState& gs, Target& target, StepEvents& events);
 
   SupervisorParams p_;
+  PlanLimits limits_;
   std::map<std::string, std::unique_ptr<Controller>, std::less<>> controllers_;
   std::optional<Flightplan> pending_;
   std::optional<Mission> mission_;
@@ -142,6 +159,7 @@ class Supervisor {
   bool have_state_ = false;
   bool holding_ = false;
   bool landing_ = false;
+  bool fence_hold_ = false;              // until the next flightplan starts
   double hold_since_s_ = 0.0;
   double hold_yaw_rad_ = 0.0;
   Eigen::Vector3d hold_p_W_ = Eigen::Vector3d::Zero();

@@ -14,7 +14,8 @@ swiftlet_gtest(test_guidance_oracle
   SOURCES test_switching_oracle.cpp
   LIBS swiftlet_guidance)
 
-# The node's supervision and the mission's waypoint logic as units (no DDS, exact answers).
+# The node's supervision, the mission's waypoint logic and the flightplan rules as units (no DDS,
+# exact answers).
 swiftlet_gtest(test_guidance_supervisor
-  SOURCES test_supervisor.cpp test_mission.cpp
+  SOURCES test_supervisor.cpp test_mission.cpp test_flightplan_check.cpp
   LIBS swiftlet_guidance_supervisor)

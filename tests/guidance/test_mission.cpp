@@ -145,31 +145,33 @@ TEST(Mission, ResumeRefusesProgressOutsideThePlan) {
   EXPECT_EQ(m.leg_start(), at(0.0));
 }
 
+// validate() is check_flightplan without limits (its rules at their boundaries:
+// test_flightplan_check.cpp): the message names the rule, the waypoint and what is allowed.
 TEST(Flightplan, ValidateNamesTheProblem) {
   Flightplan p = three_laps();
   EXPECT_EQ(p.validate(), "");
   p.laps = 0;
-  EXPECT_EQ(p.validate(), "laps must be at least 1");
+  EXPECT_EQ(p.validate(), "bad-field: laps is 0; allowed: at least 1");
   p = three_laps();
   p.loop_start = 4;
-  EXPECT_EQ(p.validate(), "loop_start must index a waypoint (0 to 3)");
+  EXPECT_EQ(p.validate(), "bad-field: loop_start 4 is not a waypoint; allowed: 0 to 3");
   p = three_laps();
   p.waypoints[2].speed_mps = 30.5;
-  EXPECT_EQ(p.validate(), "waypoint 2: speed_mps must be in [0, 30]");
+  EXPECT_EQ(p.validate(), "too-fast at waypoint 2: speed_mps 30.5 is above what the vehicle reaches; allowed: 0 to 30 m/s");
   p = three_laps();
   p.waypoints[1].acceptance_radius_m = 0.0;
-  EXPECT_EQ(p.validate(), "waypoint 1: acceptance_radius_m must be in (0, 10]");
+  EXPECT_EQ(p.validate(), "bad-field at waypoint 1: acceptance_radius_m 0; allowed: (0, 10]");
   p = three_laps();
   p.waypoints[3].p_W.z() = std::nan("");
-  EXPECT_EQ(p.validate(), "waypoint 3: position is not finite");
+  EXPECT_EQ(p.validate().rfind("not-finite at waypoint 3: p_W [", 0), 0u) << p.validate();
   p = three_laps();
   p.waypoints[0].heading_rad = INFINITY;
-  EXPECT_EQ(p.validate(), "waypoint 0: heading must be finite or NaN (keep)");
+  EXPECT_EQ(p.validate(), "not-finite at waypoint 0: heading is infinite; allowed: finite, or NaN (keep)");
   p = three_laps();
   p.waypoints[0].controller = "lqr";
-  EXPECT_EQ(p.validate(), "waypoint 0: controller 'lqr' is not allowed; allowed: bangbang, bangbang-comp, pid");
+  EXPECT_EQ(p.validate(), "bad-field at waypoint 0: controller 'lqr' is not allowed; allowed: bangbang, bangbang-comp, pid");
   p.waypoints.clear();
-  EXPECT_EQ(p.validate(), "the flightplan has no waypoints");
+  EXPECT_EQ(p.validate(), "empty: the flightplan has no waypoints; allowed: 1 to 64");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include "components/guidance/supervisor.hpp"
 
+#include "components/guidance/plan_limits.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,7 +70,7 @@ class Fly {
 TEST(Supervisor, WaitsForAFlightplan) {
   Fly f(params());
   EXPECT_EQ(f.at(kNsPerS).result, StepResult::WaitingForPlan);
-  ASSERT_EQ(f.s.offer_plan(plan()), "");
+  ASSERT_EQ(f.s.offer_plan(plan()).message, "");
   const Step s = f.at(kNsPerS + 2 * kMs);
   EXPECT_EQ(s.result, StepResult::Command);
   EXPECT_TRUE(s.events.started_plan);
@@ -211,17 +213,17 @@ TEST(Supervisor, OfferedPlans) {
   Fly f(params());
   Flightplan bad = plan();
   bad.laps = 0;
-  EXPECT_EQ(f.s.offer_plan(bad), "laps must be at least 1");
+  EXPECT_EQ(f.s.offer_plan(bad).message, "bad-field: laps is 0; allowed: at least 1");
   EXPECT_EQ(f.at(kNsPerS).result, StepResult::WaitingForPlan);
-  ASSERT_EQ(f.s.offer_plan(plan(1)), "");
+  ASSERT_EQ(f.s.offer_plan(plan(1)).message, "");
   f.at(kNsPerS + 2 * kMs);
   ASSERT_EQ(f.s.mission()->index(), 1u);  // the hover waypoint was reached at once
   // The plan flown, offered again (a transient-local resend): no restart.
-  EXPECT_EQ(f.s.offer_plan(plan(1)), "");
+  EXPECT_EQ(f.s.offer_plan(plan(1)).message, "");
   EXPECT_FALSE(f.at(kNsPerS + 4 * kMs, 1.0).events.started_plan);
   EXPECT_EQ(f.s.mission()->index(), 1u);
   // A new plan replaces it at the next estimate.
-  EXPECT_EQ(f.s.offer_plan(plan(2)), "");
+  EXPECT_EQ(f.s.offer_plan(plan(2)).message, "");
   const Step s = f.at(kNsPerS + 6 * kMs, 1.0);
   EXPECT_TRUE(s.events.started_plan);
   EXPECT_EQ(f.s.mission()->plan().id, 2u);
@@ -280,6 +282,86 @@ TEST(Supervisor, APeerOfAnotherPlanOrOutsideItIsNotFollowed) {
     EXPECT_FALSE(s.events.resumed_from_peer);
     EXPECT_EQ(f.s.mission()->index(), 0u);
   }
+}
+
+// A refused flightplan changes nothing: the plan flown stays, at its waypoint.
+TEST(Supervisor, RefusedPlanKeepsTheCurrentOne) {
+  SupervisorParams p = params();
+  p.geofence.min_m = {-20.0, -20.0, -10.0};
+  p.geofence.max_m = {20.0, 20.0, 0.5};
+  Fly f(p);
+  ASSERT_TRUE(f.s.offer_plan(plan(1)).ok());
+  f.at(kNsPerS);
+  f.at(kNsPerS + 2 * kMs);
+  ASSERT_EQ(f.s.mission()->index(), 1u);
+  Flightplan away = plan(2);
+  away.waypoints[1].p_W.x() = 1e9;  // the plan, out of the arena
+  const PlanCheck c = f.s.offer_plan(away);
+  EXPECT_EQ(c.rule, PlanRule::OutsideGeofence);
+  EXPECT_EQ(c.waypoint, 1u);
+  Flightplan under = plan(3);
+  under.waypoints[1].p_W.z() = 5.0;  // 5 m below the ground
+  EXPECT_EQ(f.s.offer_plan(under).rule, PlanRule::BelowGround);
+  Flightplan fast = plan(4);
+  fast.waypoints[1].speed_mps = 7.0;  // above 0.95 of the 7.08 m/s terminal speed
+  EXPECT_EQ(f.s.offer_plan(fast).rule, PlanRule::TooFast);
+  const Step s = f.at(kNsPerS + 4 * kMs, 1.0);
+  EXPECT_FALSE(s.events.started_plan);
+  EXPECT_EQ(f.s.mission()->plan().id, 1u);
+  EXPECT_EQ(f.s.mission()->index(), 1u);
+  EXPECT_EQ(f.s.mission()->active().p_W.x(), 10.0);
+}
+
+// In flight toward a wall: the hold starts when the stop point reaches the margin, bang-bang
+// brakes to it, the mission waits, and only a new flightplan ends it.
+TEST(Supervisor, GeofenceHoldBeforeTheWall) {
+  SupervisorParams p = params();
+  p.geofence.min_m = {-20.0, -20.0, -10.0};
+  p.geofence.max_m = {12.0, 20.0, 0.5};
+  Supervisor sup(p);
+  Flightplan fp = plan(1);
+  fp.waypoints[1].p_W.x() = 11.9;  // inside the fence, but 4 m/s there does not stop in time
+  fp.waypoints[1].speed_mps = 4.0;
+  ASSERT_TRUE(sup.offer_plan(fp).ok());
+  std::uint64_t seq = 0;
+  auto at = [&](std::int64_t t_ns, double north, double v_north) {
+    SupervisedEstimate e = estimate(t_ns, ++seq, north);
+    e.v_WB_W = {v_north, 0.0, 0.0};
+    return sup.step(t_ns, e, std::nullopt);
+  };
+  const Eigen::Vector3d v(4.0, 0.0, 0.0);
+  const Eigen::Vector3d stop = stop_point_W({8.0, 0.0, -1.0}, v, p.guidance, p.geofence.reaction_s);
+  const double trigger = 8.0 + (12.0 - 0.2 - stop.x());  // the stop point reaches 11.8 m
+  const double brake_m = stop_point_W({0.0, 0.0, -1.0}, v, p.guidance, 0.0).x();  // 1.035 m
+  Step s = at(kNsPerS, trigger - 1e-3, 4.0);
+  EXPECT_EQ(s.supervision, Supervision::Flying);
+  EXPECT_FALSE(s.events.geofence_hold_started);
+  s = at(kNsPerS + 2 * kMs, trigger + 1e-3, 4.0);
+  EXPECT_TRUE(s.events.geofence_hold_started);
+  EXPECT_EQ(s.supervision, Supervision::GeofenceHold);
+  EXPECT_EQ(s.controller, "bangbang");
+  // Held where the brake from here stops, reaction_s x 4 m/s short of the margin: room for the reversal.
+  EXPECT_NEAR(sup.hold_p_W().x(), trigger + 1e-3 + brake_m, 1e-9);
+  EXPECT_NEAR(sup.hold_p_W().x(), 11.8 - 4.0 * p.geofence.reaction_s, 1e-3);
+  EXPECT_GT(s.out.pitch_rad, 0.0);  // nose up (FRD): braking the northward motion
+  s = at(kNsPerS + 4 * kMs, 11.9, 0.0);  // at the waypoint: the mission does not advance
+  EXPECT_EQ(s.supervision, Supervision::GeofenceHold);
+  EXPECT_FALSE(sup.mission()->done());
+  ASSERT_TRUE(sup.offer_plan(plan(2)).ok());
+  s = at(kNsPerS + 6 * kMs, 11.7, 0.0);
+  EXPECT_TRUE(s.events.started_plan);
+  EXPECT_EQ(s.supervision, Supervision::Flying);
+}
+
+TEST(Supervisor, GeofenceNotEnforcedFliesOn) {
+  SupervisorParams p = params();
+  p.geofence.max_m = {12.0, 20.0, 0.5};
+  p.geofence.enforce = false;
+  Supervisor sup(p);
+  ASSERT_TRUE(sup.offer_plan(plan(1)).ok());
+  SupervisedEstimate e = estimate(kNsPerS, 1, 11.5);
+  e.v_WB_W = {6.0, 0.0, 0.0};
+  EXPECT_EQ(sup.step(kNsPerS, e, std::nullopt).supervision, Supervision::Flying);
 }
 
 }  // namespace
