@@ -19,12 +19,13 @@ target_link_libraries(swiftlet_report PUBLIC swiftlet_recording swiftlet_msgs sw
 add_library(swiftlet_launch STATIC
   launch/scenario.cpp
   launch/run_plan.cpp
+  launch/flightplan_limits.cpp
   launch/run_supervisor.cpp
   launch/run_directory.cpp
   launch/launcher.cpp
   launch/hosted_component.cpp
   launch/launch_command.cpp)
-target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_report CLI11::CLI11
+target_link_libraries(swiftlet_launch PUBLIC swiftlet_common swiftlet_mission swiftlet_guidance_supervisor swiftlet_report CLI11::CLI11
   swiftlet_plant_entry swiftlet_mocap_entry swiftlet_natnet_entry swiftlet_estimator_entry swiftlet_guidance_entry swiftlet_attitude_entry
   swiftlet_recorder_entry swiftlet_vehicle PRIVATE swiftlet_warnings)
 
@@ -52,7 +53,7 @@ add_subdirectory(optimal)
 
 add_executable(swiftlet_cli swiftlet_cli.cpp demo_command.cpp plan_command.cpp fit_transition_command.cpp tune_pid_command.cpp
   report_command.cpp export_command.cpp compare_command.cpp sweep_command.cpp param_command.cpp ctl_command.cpp
-  optimal_command.cpp)
+  mission_command.cpp optimal_command.cpp)
 set_target_properties(swiftlet_cli PROPERTIES OUTPUT_NAME swiftlet)
 target_link_libraries(swiftlet_cli PRIVATE swiftlet_tools swiftlet_launch swiftlet_sweep swiftlet_sim_flight swiftlet_recorded_transitions
   swiftlet_common swiftlet_sim swiftlet_guidance swiftlet_optimal swiftlet_mission nlohmann_json::nlohmann_json

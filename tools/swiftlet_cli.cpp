@@ -7,6 +7,7 @@
 #include "tools/launch/launch_command.hpp"
 #include "tools/fit_transition_command.hpp"
 #include "tools/tune_pid_command.hpp"
+#include "tools/mission_command.hpp"
 #include "tools/optimal_command.hpp"
 #include "tools/param_command.hpp"
 #include "tools/plan_command.hpp"
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   swiftlet::tools::add_sweep_command(app);
   swiftlet::tools::add_param_command(app);
   swiftlet::tools::add_ctl_command(app);
+  swiftlet::tools::add_mission_command(app);
   swiftlet::tools::add_topic_command(app);
   swiftlet::tools::add_optimal_command(app);
   try {

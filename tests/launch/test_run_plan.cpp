@@ -52,9 +52,11 @@ TEST(RunPlan, LockstepCommandLines) {
                                      "--lockstep-timeout", "10.000000"}));
   EXPECT_EQ(options_of(*p.find("mocap")), (Args{"--params", deploy("params/mocap.yaml"), "--set", "mocap.seed=1",
                                                 "--lockstep", "--lockstep-timeout", "10.000000"}));
+  // The scenario's arena is guidance's geofence.
   EXPECT_EQ(options_of(*p.find("guidance")),
-            (Args{"--params", deploy("params/guidance_indoor.yaml"), "--set", vehicle, "--set",
-                  "guidance.controller=bangbang", "--lockstep", "--lockstep-timeout", "10.000000"}));
+            (Args{"--params", deploy("params/guidance_indoor.yaml"), "--set", "geofence.min_m=[-6, -6, -4]", "--set",
+                  "geofence.max_m=[6, 6, 0.5]", "--set", vehicle, "--set", "guidance.controller=bangbang",
+                  "--lockstep", "--lockstep-timeout", "10.000000"}));
   EXPECT_EQ(options_of(*p.find("recorder")),
             (Args{"--set", "file=/tmp/rooms-plan/recording.sqlite", "--set",
                   "health_of=launcher,plant,mocap,estimator,guidance,attitude,recorder", "--lockstep",
@@ -193,6 +195,56 @@ TEST(RunDirectory, ModelRecordSaysWhatEachComponentBelieves) {
             "  guidance:\n    guidance.model.mass_scale: 1.2\n    guidance.model.drag_scale: 1.0\n"
             "    guidance.vehicle.max_tilt_deg: 30\n"
             "  attitude:\n    indi.effectiveness_scale: 1\n    indi.max_tilt_deg: 25\n");
+}
+
+// A scenario and its flightplan written to a temporary directory, and what make_run_plan says.
+class ScenarioFlightplan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("swiftlet-fp-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string refusal_of(const std::string& flightplan_yaml, const std::string& scenario_extra = "") {
+    std::ofstream(dir_ / "plan.yaml") << flightplan_yaml;
+    std::ofstream(dir_ / "scenario.yaml") << "description: test\nflightplan: " << (dir_ / "plan.yaml").string()
+                                          << "\narena: {min: [-6, -6, -4], max: [6, 6, 0.5]}\n"
+                                          << "components:\n  plant: {}\n  estimator: {}\n  guidance: {params: params/guidance_indoor.yaml"
+                                          << scenario_extra << "}\n  attitude: {}\n";
+    try {
+      make_run_plan(load_scenario((dir_ / "scenario.yaml").string()), {}, 131, "/tmp/rooms-plan");
+    } catch (const params::ParamError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+const char* kTakeOff = "id: 2\nwaypoints:\n  - {p_W: [0, 0, -1]}\n";
+
+TEST_F(ScenarioFlightplan, EachRuleIsRefusedBeforeTheRunNamingTheRuleAndTheWaypoint) {
+  EXPECT_EQ(refusal_of(std::string(kTakeOff) + "  - {p_W: [5.9, 0, -1], speed_mps: 2}\n"), "");
+  std::string r = refusal_of(std::string(kTakeOff) + "  - {p_W: [6.1, 0, -1]}\n");  // the arena
+  EXPECT_NE(r.find("refused for component 'guidance'"), std::string::npos) << r;
+  EXPECT_NE(r.find("outside-geofence at waypoint 1: p_W [6.1, 0, -1] is outside the geofence; allowed: from [-6, -6, -4] "
+                   "to [6, 6, 0.5] m (NED)"), std::string::npos) << r;
+  r = refusal_of(std::string(kTakeOff) + "  - {p_W: [1, 0, 5]}\n");
+  EXPECT_NE(r.find("below-ground at waypoint 1"), std::string::npos) << r;
+  // 30 deg on the Bebop: 0.95 * 9.81 tan(30 deg) * 0.452 / 0.57 = 4.267 m/s.
+  EXPECT_EQ(refusal_of(std::string(kTakeOff) + "  - {p_W: [1, 0, -1], speed_mps: 4.26}\n"), "");
+  r = refusal_of(std::string(kTakeOff) + "  - {p_W: [1, 0, -1], speed_mps: 4.27}\n");
+  EXPECT_NE(r.find("too-fast at waypoint 1: speed_mps 4.27 is above what the vehicle reaches; allowed: 0 to 4.26"),
+            std::string::npos) << r;
+  r = refusal_of(std::string(kTakeOff) + "  - {p_W: [.nan, 0, -1]}\n");
+  EXPECT_NE(r.find("not-finite at waypoint 1"), std::string::npos) << r;
+}
+
+TEST_F(ScenarioFlightplan, AGeofenceOfGuidanceReplacesTheArena) {
+  const std::string plan = std::string(kTakeOff) + "  - {p_W: [5.9, 0, -1]}\n";
+  const std::string r = refusal_of(plan, ", set: {geofence.max_m: [5, 5, 0.5]}");
+  EXPECT_NE(r.find("outside-geofence at waypoint 1: p_W [5.9, 0, -1] is outside the geofence; allowed: from [-6, -6, -4] "
+                   "to [5, 5, 0.5] m (NED)"), std::string::npos) << r;
 }
 
 // Network namespaces as ip netns keeps them: a file per name in SWIFTLET_NETNS_DIR.

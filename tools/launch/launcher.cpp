@@ -12,6 +12,7 @@
 #include "common/shm_segments.hpp"
 #include "common/signals.hpp"
 #include "common/time.hpp"
+#include "components/guidance/flightplan_msg.hpp"
 #include "tools/launch/run_directory.hpp"
 #include "tools/launch/run_events.hpp"
 #include "tools/launch/run_plan.hpp"
@@ -37,23 +38,6 @@
 namespace swiftlet::launch {
 
 namespace {
-
-msg::Flightplan to_msg(const guidance::Flightplan& plan) {
-  msg::Flightplan m;
-  m.plan_id(plan.id);
-  m.laps(plan.laps);
-  m.loop_start(plan.loop_start);
-  for (const auto& w : plan.waypoints) {
-    msg::Waypoint x;
-    x.p_W(to_array(w.p_W));
-    x.speed_mps(w.speed_mps);
-    x.acceptance_radius_m(w.acceptance_radius_m);
-    x.heading_rad(w.heading_rad);
-    x.controller(w.controller);
-    m.waypoints().push_back(x);
-  }
-  return m;
-}
 
 // The launcher's DDS side: what its loop reads and writes.
 struct LauncherTopics {
@@ -181,7 +165,7 @@ void Launcher::tick(std::int64_t now_ns) {
     t_start_ns_ = now_ns;
     events_.start_clock(executor_, t_start_ns_);
     first_step_wall_ = wall_now;
-    msg::Flightplan m = to_msg(plan_.flightplan);
+    msg::Flightplan m = guidance::to_msg(plan_.flightplan);
     m.stamp_ns(static_cast<std::uint64_t>(now_ns));
     topics_->plan_pub->publish(m);
     events_.add("flightplan", plan_.scenario.flightplan + " (" + std::to_string(plan_.flightplan.waypoints.size()) +

@@ -5,6 +5,7 @@
 #include "common/params.hpp"
 #include "common/paths.hpp"
 #include "components/guidance/flightplan_file.hpp"
+#include "tools/launch/flightplan_limits.hpp"
 #include "tools/self_path.hpp"
 #include "vehicle/vehicle_file.hpp"
 
@@ -64,6 +65,20 @@ std::string file_value(const std::string& params_file, const std::string& key) {
   }
   const YAML::Node n = params::detail::find(root, key);
   return n.IsDefined() && n.IsScalar() ? n.Scalar() : std::string();
+}
+
+// Whether a YAML parameter file sets a (dotted) key, of any type.
+bool file_sets(const std::string& params_file, const std::string& key) {
+  if (params_file.empty()) return false;
+  try {
+    return params::detail::find(YAML::LoadFile(resolve_deploy_path(params_file)), key).IsDefined();
+  } catch (const YAML::Exception&) {
+    return false;  // the component reports its own unreadable file
+  }
+}
+
+std::string yaml_list(const double (&v)[3]) {
+  return "[" + params::detail::fmt(v[0]) + ", " + params::detail::fmt(v[1]) + ", " + params::detail::fmt(v[2]) + "]";
 }
 
 std::string timestamp() {
@@ -223,6 +238,12 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
     a.push_back("--set");
     a.push_back(kv);
   };
+  if (pc.role->flies_controller) {
+    // The arena is guidance's geofence unless its parameter file names one; set: and --set come after.
+    for (const auto& [key, corner] : {std::pair{"geofence.min_m", &s.arena_min}, std::pair{"geofence.max_m", &s.arena_max}}) {
+      if (!file_sets(c.params, key)) set(std::string(key) + "=" + yaml_list(*corner));
+    }
+  }
   for (const auto& kv : c.set) set(kv);
   if (pc.role->models_vehicle) set("vehicle_file=" + resolve_deploy_path(s.vehicle));
   if (pc.role->seed_key) set(std::string(pc.role->seed_key) + "=" + std::to_string(s.seed));
@@ -342,6 +363,7 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
   plan.out_dir = fs::absolute(out_dir).lexically_normal().string();
   plan.logs_dir = plan.out_dir + "/logs";
   for (const auto& c : sc.components) plan.components.push_back(plan_component(c, plan, o));
+  check_flightplan_for_run(plan, plan.flightplan, sc.flightplan);
   if (sc.discovery == "server") {
     if (discovery_server_executable().empty()) {
       throw ParamError(sc.path + ": discovery: server needs Fast DDS's discovery server (fast-discovery-server); "

@@ -3,6 +3,7 @@
 #include "common/eigen_msg.hpp"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -113,6 +114,38 @@ json estimate_handover_metrics(const RunData& run, const StatusList& flown) {
     if (writer.empty() || writer == last) continue;
     if (!last.empty()) out.push_back({{"from", last}, {"to", writer}, {"at_s", double(s.stamp_ns - run.t0_ns) * 1e-9}});
     last = writer;
+  }
+  return out;
+}
+
+// The truth position at the first truth sample at or after t_ns (the last one if none is).
+json truth_position_at(const RunData& run, std::int64_t t_ns) {
+  if (run.truth.empty()) return nullptr;
+  auto it = std::find_if(run.truth.begin(), run.truth.end(), [&](const auto& t) { return t.stamp_ns >= t_ns; });
+  const auto& p = (it == run.truth.end() ? run.truth.back() : *it).msg.p_WB();
+  return json::array({p[0], p[1], p[2]});
+}
+
+// Guidance's events, per guidance: each start of a geofence hold (a status with reason
+// "geofence-hold" after one without), with where the vehicle was, and each flightplan refused
+// (plans_refused counting up, so that a lost status sample loses no refusal), with its rule.
+json guidance_events(const RunData& run, bool holds) {
+  json out = json::array();
+  std::map<std::string, std::pair<bool, std::uint32_t>> last;  // writer -> (holding, plans refused)
+  for (const auto& s : run.status) {
+    auto& [was_holding, refused] = last[s.msg.writer().to_string()];
+    const bool holding = s.msg.reason().to_string() == "geofence-hold";
+    const double at_s = double(s.stamp_ns - run.t0_ns) * 1e-9;
+    if (holds && holding && !was_holding) {
+      out.push_back({{"writer", s.msg.writer().to_string()}, {"at_s", at_s}, {"p_m", truth_position_at(run, s.stamp_ns)},
+                     {"plan_id", s.msg.plan_id()}});
+    }
+    if (!holds && s.msg.plans_refused() > refused) {
+      out.push_back({{"writer", s.msg.writer().to_string()}, {"at_s", at_s}, {"plan_id", s.msg.refused_plan_id()},
+                     {"refusal", s.msg.refusal().to_string()}});
+    }
+    was_holding = holding;
+    refused = s.msg.plans_refused();
   }
   return out;
 }
@@ -395,6 +428,8 @@ json compute_metrics(const RunData& run, const MetricParams& params) {
 
   m["handovers"] = handover_metrics(run, owners);
   m["estimate_handovers"] = estimate_handover_metrics(run, status);
+  m["geofence_holds"] = guidance_events(run, true);
+  m["flightplan_refusals"] = guidance_events(run, false);
   m["topics"] = topic_metrics(run);
   m["e2e_latency_us"] = e2e_latency(run);
   m["max_touchdown_speed_mps"] = max_touchdown_speed(run);
