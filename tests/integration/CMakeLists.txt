@@ -203,6 +203,30 @@ add_test(NAME scenario.realtime_natnet
 set_tests_properties(scenario.realtime_natnet PROPERTIES LABELS scenario TIMEOUT 120 RUN_SERIAL TRUE)
 swiftlet_domain_lock(scenario.realtime_natnet ${domain})
 
+# `swiftlet mission send` against a running real-time launch: the refusals before sending and
+# on board, and an accepted plan flown (tests/integration/mission_send.sh). A pool domain.
+swiftlet_pool_domain(domain)
+add_test(NAME integration.mission_send
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mission_send.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_CURRENT_SOURCE_DIR}/mission_send.yaml ${CMAKE_BINARY_DIR}/test-runs/mission-send ${domain})
+set_tests_properties(integration.mission_send PROPERTIES LABELS integration TIMEOUT 180 RUN_SERIAL TRUE)
+swiftlet_domain_lock(integration.mission_send ${domain})
+
+# The geofence enforced in flight: a flightplan through the arena's north wall ends in a hold
+# inside (lockstep); without the in-flight fence the same run leaves the arena.
+swiftlet_pool_domain(domain)
+add_test(NAME scenario.geofence-hold
+  COMMAND swiftlet_cli launch ${CMAKE_SOURCE_DIR}/deploy/scenarios/geofence-hold.yaml --quiet --no-report
+    --domain ${domain} --out ${CMAKE_BINARY_DIR}/test-runs/geofence-hold)
+set_tests_properties(scenario.geofence-hold PROPERTIES LABELS scenario TIMEOUT 120)
+swiftlet_domain_lock(scenario.geofence-hold ${domain})
+swiftlet_pool_domain(domain)
+add_test(NAME scenario.geofence-hold.unenforced
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/geofence_unenforced.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/geofence-hold.yaml ${CMAKE_BINARY_DIR}/test-runs/geofence-hold-unenforced ${domain})
+set_tests_properties(scenario.geofence-hold.unenforced PROPERTIES LABELS scenario TIMEOUT 120)
+swiftlet_domain_lock(scenario.geofence-hold.unenforced ${domain})
+
 # Ground and vehicle on two hosts (domain 226): tests/integration/hosts.sh makes two network
 # namespaces joined by a veth pair and flies a real-time rectangle lap with the NatNet hop
 # between them, then the same with the link down for 0.5 s and with a Fast DDS discovery server;
