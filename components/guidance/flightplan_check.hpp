@@ -69,7 +69,7 @@ struct GeofenceParams {
   double ground_down_m = 0.0;                  // m, NED down of the ground; a waypoint below it is refused
   bool enforce = true;                         // brake and hold when the vehicle would cross the fence in flight
   double margin_m = 0.2;                       // m, the hold is triggered this far before the stop point reaches the fence
-  double reaction_s = 0.25;                    // s, flown at the current speed before braking takes effect
+  double reaction_s = 0.1;                     // s, flown on before braking acts, besides the tilt reversal
 
   GeofenceBox box() const { return GeofenceBox{min_m, max_m}; }
   std::string validate() const;
@@ -81,7 +81,8 @@ struct GeofenceParams {
     v.number("ground_down_m", ground_down_m, -1e3, 1e3, "m, NED down of the ground: a waypoint below it (down greater) is refused");
     v.flag("enforce", enforce, "in flight, brake and hold inside when the stop point would reach the fence");
     v.number("margin_m", margin_m, 0.0, 10.0, "m, the in-flight hold starts this far before the stop point reaches the fence");
-    v.number("reaction_s", reaction_s, 0.0, 2.0, "s, flown at the current speed before the brake takes effect (the tilt reversal)");
+    v.number("reaction_s", reaction_s, 0.0, 2.0,
+             "s, flown at the current speed before the brake takes effect, on top of the tilt reversal (2 max tilt / tilt rate)");
   }
 };
 

@@ -25,12 +25,13 @@ struct VehicleParams {
   double gravity_mps2 = kUnset;           // m/s^2
   double max_thrust_to_weight = kUnset;   // -, collective thrust limit over the modelled weight
   double max_tilt_deg = 0.0;              // deg, limit of |roll| and of |pitch|; 0: the vehicle's max_tilt_deg
+  double max_tilt_rate_degps = kUnset;    // deg/s, the vehicle's largest roll/pitch rate
 
   double weight_n() const { return mass_kg * gravity_mps2; }
   double decay_rate_per_s() const { return drag_coefficient_kgps / mass_kg; }
   double max_tilt_rad() const { return max_tilt_deg * kDegToRad; }
 
-  /// Takes mass, drag, gravity and thrust limit from vehicle v as `scale` says guidance believes
+  /// Takes mass, drag, gravity, thrust and tilt-rate limits from vehicle v as `scale` says guidance believes
   /// them, and the tilt limit: max_tilt_deg if set (it must not exceed the vehicle's), else the
   /// vehicle's. Returns "" or what is wrong, naming the key.
   std::string set_vehicle(const vehicle::VehicleParams& v, const vehicle::ModelScale& scale) {
@@ -44,6 +45,7 @@ struct VehicleParams {
     drag_coefficient_kgps = v.drag_coefficient_kgps * scale.drag_scale;
     gravity_mps2 = v.gravity_mps2;
     max_thrust_to_weight = v.max_collective_thrust_n() / weight_n();
+    max_tilt_rate_degps = v.max_roll_pitch_rate_degps;
     if (max_tilt_deg == 0.0) max_tilt_deg = v.max_tilt_deg;
     return {};
   }

@@ -29,6 +29,18 @@ PlanLimits plan_limits(const GuidanceParams& guidance, const GeofenceParams& fen
   return l;
 }
 
+double tilt_along_motion_deg(const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& thrust_W) {
+  const Eigen::Vector2d v_h = v_WB_W.head<2>();
+  if (v_h.norm() < kRestSpeedMps) return 0.0;
+  return std::atan2(thrust_W.head<2>().dot(v_h.normalized()), -thrust_W.z()) / kDegToRad;
+}
+
+double reaction_allowance_s(const GuidanceParams& g, const GeofenceParams& fence, double tilt_along_deg) {
+  const double rate = g.vehicle.max_tilt_rate_degps, tilt = g.vehicle.max_tilt_deg;
+  const double to_turn_deg = std::clamp(tilt_along_deg + tilt, 0.0, 2.0 * tilt);
+  return fence.reaction_s + (std::isfinite(rate) && rate > 0.0 ? to_turn_deg / rate : 0.0);
+}
+
 Eigen::Vector3d stop_point_W(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const GuidanceParams& g,
                              double reaction_s) {
   const Eigen::Vector3d v_h(v_WB_W.x(), v_WB_W.y(), 0.0);
@@ -39,9 +51,10 @@ Eigen::Vector3d stop_point_W(const Eigen::Vector3d& p_WB, const Eigen::Vector3d&
   return p_WB + v_h / speed * d;
 }
 
-bool heading_through_fence(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const GuidanceParams& g,
-                           const GeofenceParams& fence) {
-  const Eigen::Vector3d stop = stop_point_W(p_WB, v_WB_W, g, fence.reaction_s);
+bool heading_through_fence(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& thrust_W,
+                           const GuidanceParams& g, const GeofenceParams& fence) {
+  const double allowance_s = reaction_allowance_s(g, fence, tilt_along_motion_deg(v_WB_W, thrust_W));
+  const Eigen::Vector3d stop = stop_point_W(p_WB, v_WB_W, g, allowance_s);
   for (int k = 0; k < 2; ++k) {
     if (v_WB_W[k] > kRestSpeedMps && stop[k] > fence.max_m[k] - fence.margin_m) return true;
     if (v_WB_W[k] < -kRestSpeedMps && stop[k] < fence.min_m[k] + fence.margin_m) return true;

@@ -22,10 +22,19 @@ PlanLimits plan_limits(const GuidanceParams& guidance, const GeofenceParams& fen
 Eigen::Vector3d stop_point_W(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const GuidanceParams& guidance,
                              double reaction_s);
 
-/// Whether the stop point (after the fence's reaction_s) lies within margin_m of a north or
-/// east wall the vehicle moves toward.
-bool heading_through_fence(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const GuidanceParams& guidance,
-                           const GeofenceParams& fence);
+/// deg, the tilt of the thrust toward the direction of v_WB_W (horizontal): positive while it
+/// accelerates the vehicle along its motion, negative while it brakes. thrust_W is the thrust's
+/// direction in world (NED), R_WB (0, 0, -1).
+double tilt_along_motion_deg(const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& thrust_W);
+
+/// s, flown at the current speed before the brake acts: the fence's reaction_s plus the time to
+/// turn the tilt from tilt_along_deg to the full brake (-max tilt) at the vehicle's tilt rate.
+double reaction_allowance_s(const GuidanceParams& guidance, const GeofenceParams& fence, double tilt_along_deg);
+
+/// Whether the stop point (after reaction_allowance_s) lies within margin_m of a north or east
+/// wall the vehicle moves toward.
+bool heading_through_fence(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& v_WB_W, const Eigen::Vector3d& thrust_W,
+                           const GuidanceParams& guidance, const GeofenceParams& fence);
 
 /// The stop point moved (north and east) into the fence shrunk by margin_m.
 Eigen::Vector3d hold_point_inside_W(const Eigen::Vector3d& stop_W, const GeofenceParams& fence);

@@ -107,10 +107,12 @@ Controller& Supervisor::hold(const Eigen::Vector3d& p_WB, double yaw_rad, double
   return pid;
 }
 
-Controller* Supervisor::hold_inside_fence(const GuidanceState& gs, Target& target, StepEvents& events) {
+Controller* Supervisor::hold_inside_fence(const GuidanceState& gs, const Eigen::Quaterniond& q_WB, Target& target,
+                                          StepEvents& events) {
   const GeofenceParams& f = p_.geofence;
   if (!f.enforce) return nullptr;
-  if (!fence_hold_ && heading_through_fence(gs.p_WB, gs.v_WB_W, p_.guidance, f)) {
+  const Eigen::Vector3d thrust_W = q_WB.normalized() * Eigen::Vector3d(0.0, 0.0, -1.0);
+  if (!fence_hold_ && heading_through_fence(gs.p_WB, gs.v_WB_W, thrust_W, p_.guidance, f)) {
     fence_hold_ = true;
     // The brake from now, without the reaction allowance: that stays a margin for the tilt reversal.
     hold_p_W_ = hold_point_inside_W(stop_point_W(gs.p_WB, gs.v_WB_W, p_.guidance, 0.0), f);
@@ -170,7 +172,7 @@ Step Supervisor::step(std::int64_t now_ns, const SupervisedEstimate& e, const st
       s.events.held_s = t_s - hold_since_s_;
       reset_controllers();
     }
-    if (Controller* fence = hold_inside_fence(gs, target, s.events)) chosen = fence;
+    if (Controller* fence = hold_inside_fence(gs, e.q_WB, target, s.events)) chosen = fence;
   }
   s.out = chosen->update(gs, target, t_s);
   if (landing_) {

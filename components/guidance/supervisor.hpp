@@ -144,7 +144,8 @@ class Supervisor {
   Controller& hold(const Eigen::Vector3d& p_WB, double yaw_rad, double t_s, Target& target, StepEvents& events);
   /// The in-flight geofence: starts the hold when the stop point reaches the fence; while it
   /// lasts, aims target at the hold and returns bang-bang, which brakes to it at the tilt limit.
-  Controller* hold_inside_fence(const GuidanceState& gs, Target& target, StepEvents& events);
+  Controller* hold_inside_fence(const GuidanceState& gs, const Eigen::Quaterniond& q_WB, Target& target,
+                                StepEvents& events);
 
   SupervisorParams p_;
   PlanLimits limits_;

@@ -1,7 +1,7 @@
 # Issue 17: the geofence enforced in flight. The arena (guidance's geofence, passed by the
 # launcher) ends 4 m north; the flightplan's second waypoint, 3.7 m north at 3 m/s, passes the
 # flightplan checks but cannot be flown without crossing the wall. Guidance brakes when its stop
-# point (0.25 s at the current speed, then the full brake at 30 deg) comes within 0.2 m of the
+# point (0.1 s and the 60 deg tilt reversal at the current speed, then the full brake at 30 deg) comes within 0.2 m of the
 # wall, and holds there: the run ends in a hold inside, not in a crash. With
 # --set guidance.geofence.enforce=false the same run leaves the arena (scenario.geofence-hold.unenforced).
 description: a flightplan that leads through the north wall ends in a hold inside the geofence

@@ -140,6 +140,7 @@ GuidanceParams model() {
   g.vehicle.gravity_mps2 = 9.81;
   g.vehicle.max_thrust_to_weight = 2.0;
   g.vehicle.max_tilt_deg = 30.0;
+  g.vehicle.max_tilt_rate_degps = 360.0;
   return g;
 }
 
@@ -188,6 +189,27 @@ TEST(PlanLimits, StopPointIsReactionThenTheFullBrake) {
   EXPECT_EQ(stop_point_W(p, Eigen::Vector3d(0.01, 0.0, 1.0), g, f.reaction_s), p);  // at rest
 }
 
+// Thrust tilted `deg` toward north (a pitch of -deg at heading north), in world NED.
+Eigen::Vector3d thrust_north(double deg) {
+  const double r = deg * std::numbers::pi / 180.0;
+  return {std::sin(r), 0.0, -std::cos(r)};
+}
+
+TEST(PlanLimits, TheReactionAllowanceIsWhatIsLeftOfTheTiltReversal) {
+  GuidanceParams g = model();
+  GeofenceParams f;
+  f.reaction_s = 0.1;
+  const Eigen::Vector3d north(4.0, 0.0, 0.0);
+  EXPECT_NEAR(tilt_along_motion_deg(north, thrust_north(30.0)), 30.0, 1e-9);
+  EXPECT_NEAR(tilt_along_motion_deg(-north, thrust_north(30.0)), -30.0, 1e-9);
+  EXPECT_NEAR(tilt_along_motion_deg(Eigen::Vector3d(0.0, 4.0, 0.0), thrust_north(30.0)), 0.0, 1e-9);
+  EXPECT_NEAR(reaction_allowance_s(g, f, 30.0), 0.1 + 60.0 / 360.0, 1e-12);  // -30 to +30 deg at 360 deg/s
+  EXPECT_NEAR(reaction_allowance_s(g, f, 0.0), 0.1 + 30.0 / 360.0, 1e-12);   // level
+  EXPECT_NEAR(reaction_allowance_s(g, f, -30.0), 0.1, 1e-12);                // braking already
+  g.vehicle.max_tilt_deg = 70.0;  // thesis Table I: 140 deg to reverse
+  EXPECT_NEAR(reaction_allowance_s(g, f, 70.0), 0.1 + 140.0 / 360.0, 1e-12);
+}
+
 TEST(PlanLimits, HeadingThroughTheFenceOnlyTowardAWall) {
   const GuidanceParams g = model();
   GeofenceParams f;
@@ -196,14 +218,20 @@ TEST(PlanLimits, HeadingThroughTheFenceOnlyTowardAWall) {
   f.margin_m = 0.2;
   f.reaction_s = 0.1;
   const double a = 9.81 * std::tan(std::numbers::pi / 6.0);
-  const double reach = 4.0 * 0.1 + rk4_braking_distance(4.0, a, 0.8);
+  // Accelerating north at the full 30 deg: the whole reversal to the brake is ahead.
+  const double reach = 4.0 * (0.1 + 60.0 / 360.0) + rk4_braking_distance(4.0, a, 0.8);
   const double trigger = 10.0 - 0.2 - reach;  // north at which the stop point reaches the margin
   const Eigen::Vector3d v(4.0, 0.0, 0.0);
-  EXPECT_FALSE(heading_through_fence({trigger - 1e-3, 0.0, -1.0}, v, g, f));
-  EXPECT_TRUE(heading_through_fence({trigger + 1e-3, 0.0, -1.0}, v, g, f));
-  EXPECT_FALSE(heading_through_fence({trigger + 1e-3, 0.0, -1.0}, -v, g, f));  // moving away
-  EXPECT_TRUE(heading_through_fence({0.0, -trigger - 1e-3, -1.0}, Eigen::Vector3d(0.0, -4.0, 0.0), g, f));
-  EXPECT_FALSE(heading_through_fence({9.9, 0.0, -1.0}, Eigen::Vector3d::Zero(), g, f));  // at rest in the margin
+  const Eigen::Vector3d fwd = thrust_north(30.0);
+  EXPECT_FALSE(heading_through_fence({trigger - 1e-3, 0.0, -1.0}, v, fwd, g, f));
+  EXPECT_TRUE(heading_through_fence({trigger + 1e-3, 0.0, -1.0}, v, fwd, g, f));
+  // Braking already at -30 deg: only reaction_s is left, 4 m/s x 1/6 s = 0.667 m later.
+  EXPECT_FALSE(heading_through_fence({trigger + 0.66, 0.0, -1.0}, v, thrust_north(-30.0), g, f));
+  EXPECT_TRUE(heading_through_fence({trigger + 0.67, 0.0, -1.0}, v, thrust_north(-30.0), g, f));
+  EXPECT_FALSE(heading_through_fence({trigger + 1e-3, 0.0, -1.0}, -v, fwd, g, f));  // moving away
+  EXPECT_TRUE(heading_through_fence({0.0, -trigger - 1e-3, -1.0}, Eigen::Vector3d(0.0, -4.0, 0.0),
+                                    Eigen::Vector3d(0.0, -0.5, -std::sqrt(0.75)), g, f));
+  EXPECT_FALSE(heading_through_fence({9.9, 0.0, -1.0}, Eigen::Vector3d::Zero(), fwd, g, f));  // at rest in the margin
   const Eigen::Vector3d hold = hold_point_inside_W({12.0, -11.0, -1.0}, f);
   EXPECT_EQ(hold, Eigen::Vector3d(9.8, -9.8, -1.0));
 }

@@ -24,6 +24,7 @@ SupervisorParams params() {
   p.guidance.vehicle.gravity_mps2 = 9.81;
   p.guidance.vehicle.max_thrust_to_weight = 2.0;
   p.guidance.vehicle.max_tilt_deg = 30.0;
+  p.guidance.vehicle.max_tilt_rate_degps = 360.0;
   return p;
 }
 
@@ -330,7 +331,8 @@ TEST(Supervisor, GeofenceHoldBeforeTheWall) {
     return sup.step(t_ns, e, std::nullopt);
   };
   const Eigen::Vector3d v(4.0, 0.0, 0.0);
-  const Eigen::Vector3d stop = stop_point_W({8.0, 0.0, -1.0}, v, p.guidance, p.geofence.reaction_s);
+  const double allowance_s = reaction_allowance_s(p.guidance, p.geofence, 0.0);  // level: 0.1 s + 30 deg at 360 deg/s
+  const Eigen::Vector3d stop = stop_point_W({8.0, 0.0, -1.0}, v, p.guidance, allowance_s);
   const double trigger = 8.0 + (12.0 - 0.2 - stop.x());  // the stop point reaches 11.8 m
   const double brake_m = stop_point_W({0.0, 0.0, -1.0}, v, p.guidance, 0.0).x();  // 1.035 m
   Step s = at(kNsPerS, trigger - 1e-3, 4.0);
@@ -340,9 +342,9 @@ TEST(Supervisor, GeofenceHoldBeforeTheWall) {
   EXPECT_TRUE(s.events.geofence_hold_started);
   EXPECT_EQ(s.supervision, Supervision::GeofenceHold);
   EXPECT_EQ(s.controller, "bangbang");
-  // Held where the brake from here stops, reaction_s x 4 m/s short of the margin: room for the reversal.
+  // Held where the brake from here stops, the allowance x 4 m/s short of the margin: room for the reversal.
   EXPECT_NEAR(sup.hold_p_W().x(), trigger + 1e-3 + brake_m, 1e-9);
-  EXPECT_NEAR(sup.hold_p_W().x(), 11.8 - 4.0 * p.geofence.reaction_s, 1e-3);
+  EXPECT_NEAR(sup.hold_p_W().x(), 11.8 - 4.0 * (0.1 + 30.0 / 360.0) + 1e-3, 1e-9);
   EXPECT_GT(s.out.pitch_rad, 0.0);  // nose up (FRD): braking the northward motion
   s = at(kNsPerS + 4 * kMs, 11.9, 0.0);  // at the waypoint: the mission does not advance
   EXPECT_EQ(s.supervision, Supervision::GeofenceHold);
