@@ -7,8 +7,8 @@
 #include "components/attitude/failsafe.hpp"
 #include "components/guidance/flightplan_file.hpp"
 #include "components/guidance/guidance_setup.hpp"
-#include "components/guidance/mode_msg.hpp"
-#include "tools/launch/flightplan_msg.hpp"
+#include "components/guidance/flightplan_msg.hpp"
+#include "components/guidance/step_msgs.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -57,7 +57,10 @@ InprocFlight::InprocFlight(const InprocComponents& c, const vehicle::VehiclePara
       supervisor_(guidance::supervisor_params(c.guidance)),
       period_ns_(std::llround(1e9 / c.plant.rate_hz)) {
   if (!c.guidance.flightplan_file.empty()) {
-    supervisor_.offer_plan(guidance::load_flightplan(resolve_deploy_path(c.guidance.flightplan_file)));
+    const std::string file = c.guidance.flightplan_file;
+    if (const auto check = supervisor_.offer_plan(guidance::load_flightplan(resolve_deploy_path(file))); !check.ok()) {
+      throw params::ParamError(file + ": refused: " + check.message);
+    }
   }
   poses_.reserve(8);
 }
@@ -163,13 +166,14 @@ void InprocFlight::estimator_tick(const sim::ImuSample& imu) {
 }
 
 std::string InprocFlight::offer_flightplan(const guidance::Flightplan& plan) {
-  msg::Flightplan m = launch::to_msg(plan);
+  msg::Flightplan m = guidance::to_msg(plan);
   m.seq(plan_seq_++);
   m.stamp_ns(static_cast<std::uint64_t>(now_ns_));
   rec_.add(topics::kFlightplan.name, m, now_ns_);
-  const std::string err = supervisor_.offer_plan(plan);
-  if (!err.empty()) guidance_h_.drop(topics::kFlightplan.name, "invalid");
-  return err;
+  const guidance::PlanCheck check = supervisor_.offer_plan(plan);
+  if (check.ok()) return "";
+  guidance_h_.drop(topics::kFlightplan.name, std::string(to_string(check.rule)));
+  return check.message;
 }
 
 void InprocFlight::set_mocap(const std::string& assignment) {
@@ -198,54 +202,25 @@ void InprocFlight::guidance_tick() {
   switch (step.supervision) {
     case guidance::Supervision::Landing: guidance_h_.set(msg::HEALTH_FAILSAFE, "estimate not trusted: landing"); break;
     case guidance::Supervision::Holding: guidance_h_.set(msg::HEALTH_FAILSAFE, "estimate not trusted: holding position"); break;
+    case guidance::Supervision::GeofenceHold:
+      guidance_h_.set(msg::HEALTH_FAILSAFE, "geofence: braked to hold inside the fence");
+      break;
     case guidance::Supervision::Flying: guidance_h_.set(msg::HEALTH_OK, "flying"); break;
   }
 }
 
 // As the guidance node publishes its setpoint and status.
 void InprocFlight::publish_guidance(const guidance::Step& step, std::int64_t solve_ns) {
-  using guidance::Mode;
-  const guidance::GuidanceOutput& out = step.out;
   const msg::StateEstimate& state = *estimate_;
-  msg::AttitudeSetpoint sp;
+  msg::AttitudeSetpoint sp = guidance::setpoint_msg(step, now_ns_, state.origin_ns(), c_.guidance_name,
+                                                    static_cast<std::uint32_t>(c_.guidance.vehicle_id),
+                                                    c_.guidance.ownership_strength);
   sp.seq(setpoint_seq_++);
-  sp.vehicle_id(static_cast<std::uint32_t>(c_.guidance.vehicle_id));
-  sp.stamp_ns(static_cast<std::uint64_t>(now_ns_));
-  sp.origin_ns(state.origin_ns());
-  sp.q_WB(to_array(quaternion_from_rpy(out.roll_rad, out.pitch_rad, out.yaw_rad)));
-  sp.thrust_n(out.thrust_n);
-  sp.w_WB_B_ff(nan_array<3>());
-  sp.source(std::string(step.controller));
-  sp.writer(c_.guidance_name.substr(0, 31));
-  sp.strength(static_cast<std::uint32_t>(c_.guidance.ownership_strength));
   rec_.add(topics::kAttitudeSetpoint.name, sp, now_ns_);
   setpoint_msg_ = std::move(sp);
 
-  const guidance::GuidanceStatus& s = out.status;
-  const guidance::Mission& mission = *supervisor_.mission();
-  const bool bang = s.mode == Mode::Accelerate || s.mode == Mode::Transition || s.mode == Mode::Brake;
-  const bool landing = step.supervision == guidance::Supervision::Landing;
-  const bool holding = step.supervision == guidance::Supervision::Holding;
-  msg::GuidanceStatus st;
+  msg::GuidanceStatus st = guidance::status_msg(step, *supervisor_.mission(), state, c_.guidance_name, solve_ns, {});
   st.seq(status_seq_++);
-  st.stamp_ns(state.stamp_ns());
-  st.origin_ns(state.origin_ns());
-  st.controller(std::string(step.controller));
-  st.writer(c_.guidance_name.substr(0, 31));
-  st.estimate_writer(state.writer());
-  st.mode(landing ? msg::GUIDANCE_LAND : holding ? msg::GUIDANCE_HOLD : guidance::to_msg(s.mode));
-  st.plan_id(mission.plan().id);
-  st.waypoint_index(static_cast<std::uint32_t>(mission.index()));
-  st.lap(mission.lap());
-  st.flightplan_done(mission.done());
-  st.saturated_axis(bang ? (s.axis == guidance::Axis::X ? 'x' : 'y') : ' ');
-  st.switch_time_s(s.switch_time_s);
-  st.arrival_time_s(s.arrival_time_s);
-  st.saturation_angle_rad(bang ? s.saturation_angle_rad : std::nan(""));
-  st.lateral_angle_rad(bang ? s.lateral_angle_rad : std::nan(""));
-  st.evaluations(static_cast<std::uint32_t>(s.evaluations));
-  st.solve_time_ns(static_cast<std::uint64_t>(solve_ns));
-  st.reason(landing ? "untrusted-landing" : holding ? "untrusted-hold" : std::string(to_string(s.reason)).substr(0, 31));
   rec_.add(topics::kGuidanceStatus.name, st, now_ns_);
   status_ = std::move(st);
 }

@@ -12,8 +12,8 @@
 #include "common/shm_segments.hpp"
 #include "common/signals.hpp"
 #include "common/time.hpp"
+#include "components/guidance/flightplan_msg.hpp"
 #include "tools/inproc/inproc_launch.hpp"
-#include "tools/launch/flightplan_msg.hpp"
 #include "tools/launch/run_directory.hpp"
 #include "tools/launch/run_events.hpp"
 #include "tools/launch/run_plan.hpp"
@@ -166,7 +166,7 @@ void Launcher::tick(std::int64_t now_ns) {
     t_start_ns_ = now_ns;
     events_.start_clock(executor_, t_start_ns_);
     first_step_wall_ = wall_now;
-    msg::Flightplan m = to_msg(plan_.flightplan);
+    msg::Flightplan m = guidance::to_msg(plan_.flightplan);
     m.stamp_ns(static_cast<std::uint64_t>(now_ns));
     topics_->plan_pub->publish(m);
     events_.add("flightplan", plan_.scenario.flightplan + " (" + std::to_string(plan_.flightplan.waypoints.size()) +
