@@ -9,6 +9,7 @@
 #include "common/time.hpp"
 #include "components/estimator/estimator_node_params.hpp"
 #include "components/estimator/state_estimator.hpp"
+#include "components/estimator/state_msg.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 #include <spdlog/fmt/fmt.h>
@@ -91,18 +92,7 @@ class EstimatorNode {
     update_health(now_ns);
     if (!(new_imu || (publish_on_mocap_ && new_mocap)) || !est_.initialized()) return;
     const Estimate e = est_.estimate();
-    msg::StateEstimate out;
-    out.stamp_ns(static_cast<std::uint64_t>(e.filter.stamp_ns));
-    out.origin_ns(static_cast<std::uint64_t>(e.origin_ns));
-    out.p_WB(to_array(e.filter.p_WB));
-    out.v_WB_W(to_array(e.filter.v_WB_W));
-    out.a_WB_W(to_array(e.filter.a_WB_W));
-    out.q_WB(to_array(e.filter.q_WB));
-    out.w_WB_B(to_array(e.filter.w_WB_B));
-    out.position_trusted(e.position_trusted);
-    out.mocap_age_s(e.mocap_age_s);
-    out.writer(ctx_.node.name().substr(0, 31));
-    out.strength(static_cast<std::uint32_t>(p_.ownership_strength));
+    msg::StateEstimate out = state_msg(e, ctx_.node.name(), p_.ownership_strength);
     state_pub_->publish(out);
   }
 

@@ -26,18 +26,6 @@
 namespace swiftlet::guidance {
 namespace {
 
-SupervisedEstimate from_msg(const msg::StateEstimate& m) {
-  SupervisedEstimate e;
-  e.stamp_ns = static_cast<std::int64_t>(m.stamp_ns());
-  e.seq = m.seq();
-  e.writer = m.writer().to_string();
-  e.p_WB = to_eigen(m.p_WB());
-  e.v_WB_W = to_eigen(m.v_WB_W());
-  e.q_WB = to_quat(m.q_WB());
-  e.position_trusted = m.position_trusted();
-  return e;
-}
-
 PeerProgress from_msg(const msg::GuidanceStatus& m) {
   return PeerProgress{m.plan_id(), m.waypoint_index(), m.lap(), m.flightplan_done(), m.writer().to_string()};
 }
@@ -127,7 +115,7 @@ class GuidanceNode {
     }
     const msg::StateEstimate& state = state_arbiter_.heard(*owner).sample;
     const auto t_start = std::chrono::steady_clock::now();
-    const Step step = supervisor_.step(now_ns, from_msg(state), take_peer_status());
+    const Step step = supervisor_.step(now_ns, supervised_estimate(state), take_peer_status());
     const auto solve_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_start);
     log_events(step.events);
     if (step.events.started_plan) stop_listening();
@@ -170,12 +158,14 @@ class GuidanceNode {
   }
 
   void publish_setpoint(std::int64_t now_ns, const msg::StateEstimate& state, const Step& step) {
-    setpoint_pub_->publish(setpoint_msg(step, now_ns, state.origin_ns(), ctx_.node.name(),
-                                        static_cast<std::uint32_t>(p_.vehicle_id), p_.ownership_strength));
+    msg::AttitudeSetpoint sp = setpoint_msg(step, now_ns, state.origin_ns(), ctx_.node.name(),
+                                            static_cast<std::uint32_t>(p_.vehicle_id), p_.ownership_strength);
+    setpoint_pub_->publish(sp);
   }
 
   void publish_status(const msg::StateEstimate& state, const Step& step, std::int64_t solve_ns) {
-    status_pub_->publish(status_msg(step, *supervisor_.mission(), state, ctx_.node.name(), solve_ns, refusals_));
+    msg::GuidanceStatus st = status_msg(step, *supervisor_.mission(), state, ctx_.node.name(), solve_ns, refusals_);
+    status_pub_->publish(st);
   }
 
   void set_health(Supervision supervision) {

@@ -81,6 +81,7 @@ SupervisorParams supervisor_params(const GuidanceNodeParams& p) {
   sp.guidance = p.guidance;
   sp.mission = p.mission;
   sp.untrusted = p.untrusted;
+  sp.geofence = p.geofence;
   sp.state_timeout_s = p.state_timeout_s;
   sp.peer_wait_s = p.peer_wait_s;
   return sp;

@@ -1,7 +1,7 @@
 #pragma once
-// What guidance publishes for one step of its supervisor, its setpoint on
-// guidance/attitude_setpoint and its status on guidance/status: the guidance node publishes them,
-// an `--inproc` run records them (tools/inproc/). One builder each, so that both say the same.
+// Guidance's messages around one step of its supervisor: the estimate it takes in, the setpoint
+// on guidance/attitude_setpoint and the status on guidance/status it puts out. The guidance node
+// and an `--inproc` run (tools/inproc/) both use them, so that both say the same.
 // For the node and the tools: the guidance libraries themselves never include it (no DDS types).
 
 #include "common/eigen_msg.hpp"
@@ -22,6 +22,19 @@ struct PlanRefusals {
   std::uint32_t plan_id = 0;  // plan_id of the last one refused
   std::string message;        // its rule and why (PlanCheck::message)
 };
+
+/// estimator/state as the supervisor takes it.
+inline SupervisedEstimate supervised_estimate(const msg::StateEstimate& m) {
+  SupervisedEstimate e;
+  e.stamp_ns = static_cast<std::int64_t>(m.stamp_ns());
+  e.seq = m.seq();
+  e.writer = m.writer().to_string();
+  e.p_WB = to_eigen(m.p_WB());
+  e.v_WB_W = to_eigen(m.v_WB_W());
+  e.q_WB = to_quat(m.q_WB());
+  e.position_trusted = m.position_trusted();
+  return e;
+}
 
 /// The setpoint of step, taken at now_ns from the estimate of origin_ns; seq as in status_msg.
 inline msg::AttitudeSetpoint setpoint_msg(const Step& step, std::int64_t now_ns, std::uint64_t origin_ns,

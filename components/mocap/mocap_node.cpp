@@ -11,6 +11,7 @@
 #include "components/mocap/mocap_node_params.hpp"
 #include "components/mocap/mocap_source.hpp"
 #include "components/mocap/motive_frame.hpp"
+#include "components/mocap/pose_msg.hpp"
 #include "components/natnet/natnet_udp.hpp"
 #include "components/natnet/natnet_writer.hpp"
 
@@ -157,13 +158,7 @@ class MocapNode {
         if (!server_->send(s)) ctx_.node.drops().add(topics::kMocapPose, "send-failed");
         continue;
       }
-      msg::MocapPose m;
-      m.stamp_ns(static_cast<std::uint64_t>(s.stamp_ns));
-      m.origin_ns(static_cast<std::uint64_t>(s.stamp_ns));
-      m.rigid_body_id(s.rigid_body_id);
-      m.p_WB(to_array(s.p_WB));
-      m.q_WB(to_array(s.q_WB));
-      m.tracked(s.tracked);
+      msg::MocapPose m = pose_msg(s);
       pose_pub_->publish(m);
     }
     count_losses();

@@ -11,6 +11,7 @@
 #              `ctl kill attitude` brings the vehicle down (the run does not complete).
 # usage: secure_flight.sh secured|unsecured SWIFTLET_CLI SECURITY_PROBE SCENARIO OUT_DIR DOMAIN
 set -uo pipefail
+args=("$@")
 mode="$1"; cli="$2"; probe="$3"; scenario="$4"; out="$5"; domain="$6"
 source "$(dirname "$0")/checks.sh"
 unset SWIFTLET_KEYSTORE
@@ -77,4 +78,16 @@ else
   check "metrics.json: secured false" grep -q '"secured": false' "$out/run/metrics.json"
 fi
 [ "$failed" -eq 0 ] || tail -20 "$out/launch.log"
+# Fast DDS 2.9 now and then leaves a pair of secured participants unauthenticated for good (the
+# launcher then misses a component's health, or the recorder the plant's topics): measured in 3
+# of 8 secured runs on the 2-core VM, 2026-12-19 (docs/security.md, Known limits). Such a run is
+# flown once more, and says so; any other failure, or a second one, fails the test.
+handshake_lost() {
+  grep -q "not every component published its health" "$out/launch.log" ||
+    grep -q "no ground truth (sim/truth) in the recording" "$out/launch.log"
+}
+if [ "$failed" -ne 0 ] && [ "$mode" = secured ] && [ -z "${SECURE_FLIGHT_RETRY:-}" ] && handshake_lost; then
+  echo "security.secured: a participant pair never authenticated (Fast DDS 2.9 handshake): flying once more"
+  SECURE_FLIGHT_RETRY=1 exec bash "$0" "${args[@]}"
+fi
 finish "security.$mode"

@@ -126,8 +126,8 @@ TEST(Export, HeadersAndRowsOfEveryType) {
   EXPECT_EQ(joined(table(t, "sensors_imu.csv").header), "recv_ns,stamp_ns,seq,w_WB_B_0,w_WB_B_1,w_WB_B_2,f_B_0,f_B_1,f_B_2");
   EXPECT_EQ(joined(table(t, "sensors_imu.csv").rows[0]), "11,10,0,0.5,0,0,0,0,-9.8100000000000005");
   EXPECT_EQ(joined(table(t, "mocap_pose.csv").header),
-            "recv_ns,stamp_ns,seq,origin_ns,rigid_body_id,p_WB_0,p_WB_1,p_WB_2,q_WB_0,q_WB_1,q_WB_2,q_WB_3,tracked");
-  EXPECT_EQ(joined(table(t, "mocap_pose.csv").rows[0]), "21,20,0,20,3,nan,nan,nan,nan,nan,nan,nan,0");
+            "recv_ns,stamp_ns,seq,origin_ns,rigid_body_id,p_WB_0,p_WB_1,p_WB_2,q_WB_0,q_WB_1,q_WB_2,q_WB_3,tracked,sent_ns");
+  EXPECT_EQ(joined(table(t, "mocap_pose.csv").rows[0]), "21,20,0,20,3,nan,nan,nan,nan,nan,nan,nan,0,0");
   EXPECT_EQ(joined(table(t, "estimator_state.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,p_WB_0,p_WB_1,p_WB_2,v_WB_W_0,v_WB_W_1,v_WB_W_2,a_WB_W_0,a_WB_W_1,a_WB_W_2,"
             "q_WB_0,q_WB_1,q_WB_2,q_WB_3,w_WB_B_0,w_WB_B_1,w_WB_B_2,position_trusted,mocap_age_s,writer,strength");
@@ -139,9 +139,10 @@ TEST(Export, HeadersAndRowsOfEveryType) {
   EXPECT_EQ(joined(table(t, "guidance_attitude_setpoint.csv").rows[0]), "41,2,0,0,0,1,0,0,0,0,-inf,0,0,bangbang,,0");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,controller,writer,estimate_writer,mode,plan_id,waypoint_index,lap,flightplan_done,saturated_axis,"
-            "switch_time_s,arrival_time_s,saturation_angle_rad,lateral_angle_rad,evaluations,reason");
+            "switch_time_s,arrival_time_s,saturation_angle_rad,lateral_angle_rad,evaluations,reason,plans_refused,"
+            "refused_plan_id,refusal");
   EXPECT_EQ(joined(table(t, "guidance_status.csv").rows[0]),
-            "51,0,0,0,bangbang-comp,,,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind");
+            "51,0,0,0,bangbang-comp,,,GUIDANCE_BRAKE,0,0,0,0,x,0,0,0,0,0,target, behind,0,0,");
   EXPECT_EQ(joined(table(t, "attitude_motor_command.csv").header),
             "recv_ns,stamp_ns,seq,origin_ns,rotor_speed_radps_0,rotor_speed_radps_1,rotor_speed_radps_2,"
             "rotor_speed_radps_3,failsafe,setpoint_writer");
@@ -164,7 +165,7 @@ TEST(Export, HeadersAndRowsOfEveryType) {
 
   // CSV quoting of the text cells.
   const std::string csv = to_csv(table(t, "guidance_status.csv"));
-  EXPECT_NE(csv.find(",\"target, behind\"\n"), std::string::npos);
+  EXPECT_NE(csv.find(",\"target, behind\",0,0,\n"), std::string::npos);
   EXPECT_NE(to_csv(table(t, "mocap_health.csv")).find(",\"say \"\"hi\"\"\","), std::string::npos);
 }
 
@@ -175,7 +176,7 @@ TEST(Export, RealTimeDropsRecvAndKeepsSolveTime) {
   export_csv(rec, out);
   const std::string status = read(out + "/guidance_status.csv");
   EXPECT_EQ(status.rfind("stamp_ns,seq,origin_ns,controller,", 0), 0u) << status;
-  EXPECT_NE(status.find(",solve_time_ns,reason\n"), std::string::npos);
+  EXPECT_NE(status.find(",solve_time_ns,reason,plans_refused,refused_plan_id,refusal\n"), std::string::npos);
   EXPECT_NE(status.find(",777,"), std::string::npos);
   EXPECT_EQ(read(out + "/sim_truth.csv").find("recv_ns"), std::string::npos);
 }

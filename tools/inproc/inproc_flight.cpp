@@ -1,6 +1,7 @@
 #include "tools/inproc/inproc_flight.hpp"
 
 #include "common/eigen_msg.hpp"
+#include "common/params.hpp"
 #include "common/paths.hpp"
 #include "common/rotations.hpp"
 #include "common/topics.hpp"
@@ -9,6 +10,8 @@
 #include "components/guidance/guidance_setup.hpp"
 #include "components/guidance/flightplan_msg.hpp"
 #include "components/guidance/step_msgs.hpp"
+#include "components/estimator/state_msg.hpp"
+#include "components/mocap/pose_msg.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -30,19 +33,6 @@ tools::HarnessConfig harness_config(const InprocComponents& c, const vehicle::Ve
   h.yaw_start_rad = c.plant.yaw_initial_deg * M_PI / 180.0;
   h.start_hovering = false;  // as the plant node starts: at rest, rotors stopped
   return h;
-}
-
-// As the guidance node copies estimator/state in.
-guidance::SupervisedEstimate supervised(const msg::StateEstimate& m) {
-  guidance::SupervisedEstimate e;
-  e.stamp_ns = static_cast<std::int64_t>(m.stamp_ns());
-  e.seq = m.seq();
-  e.writer = m.writer().to_string();
-  e.p_WB = to_eigen(m.p_WB());
-  e.v_WB_W = to_eigen(m.v_WB_W());
-  e.q_WB = to_quat(m.q_WB());
-  e.position_trusted = m.position_trusted();
-  return e;
 }
 
 }  // namespace
@@ -111,14 +101,8 @@ void InprocFlight::mocap_tick() {
   mocap_.add_truth(mocap::TruthPose{now_ns_, to_eigen(truth_.p_WB()), to_quat(truth_.q_WB()).normalized()});
   poses_.clear();
   for (const mocap::PoseSample& s : mocap_.release(now_ns_)) {
-    msg::MocapPose m;
+    msg::MocapPose m = mocap::pose_msg(s);
     m.seq(pose_seq_++);
-    m.stamp_ns(static_cast<std::uint64_t>(s.stamp_ns));
-    m.origin_ns(static_cast<std::uint64_t>(s.stamp_ns));
-    m.rigid_body_id(s.rigid_body_id);
-    m.p_WB(to_array(s.p_WB));
-    m.q_WB(to_array(s.q_WB));
-    m.tracked(s.tracked);
     rec_.add(topics::kMocapPose.name, m, now_ns_);
     poses_.push_back(m);
   }
@@ -148,19 +132,8 @@ void InprocFlight::estimator_tick(const sim::ImuSample& imu) {
   estimator_h_.set(e.position_trusted ? msg::HEALTH_OK : msg::HEALTH_DEGRADED,
                    e.position_trusted ? "estimating" : "position not trusted");
   if (!new_imu) return;
-  msg::StateEstimate out;
+  msg::StateEstimate out = estimator::state_msg(e, c_.estimator_name, c_.estimator.ownership_strength);
   out.seq(state_seq_++);
-  out.stamp_ns(static_cast<std::uint64_t>(e.filter.stamp_ns));
-  out.origin_ns(static_cast<std::uint64_t>(e.origin_ns));
-  out.p_WB(to_array(e.filter.p_WB));
-  out.v_WB_W(to_array(e.filter.v_WB_W));
-  out.a_WB_W(to_array(e.filter.a_WB_W));
-  out.q_WB(to_array(e.filter.q_WB));
-  out.w_WB_B(to_array(e.filter.w_WB_B));
-  out.position_trusted(e.position_trusted);
-  out.mocap_age_s(e.mocap_age_s);
-  out.writer(c_.estimator_name.substr(0, 31));
-  out.strength(static_cast<std::uint32_t>(c_.estimator.ownership_strength));
   rec_.add(topics::kState.name, out, now_ns_);
   estimate_ = std::move(out);
 }
@@ -188,7 +161,7 @@ void InprocFlight::guidance_tick() {
     return;
   }
   const auto t_start = std::chrono::steady_clock::now();
-  const guidance::Step step = supervisor_.step(now_ns_, supervised(*estimate_), std::nullopt);
+  const guidance::Step step = supervisor_.step(now_ns_, guidance::supervised_estimate(*estimate_), std::nullopt);
   const auto solve_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_start);
   using guidance::StepResult;
   switch (step.result) {

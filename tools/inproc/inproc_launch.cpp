@@ -1,9 +1,11 @@
 #include "tools/inproc/inproc_launch.hpp"
 
 #include "common/params.hpp"
+#include "common/time.hpp"
 #include "tools/inproc/inproc_config.hpp"
 #include "tools/inproc/inproc_flight.hpp"
 #include "tools/inproc/inproc_recorder.hpp"
+#include "tools/launch/flight_end.hpp"
 #include "tools/launch/run_directory.hpp"
 #include "tools/report/metrics.hpp"
 
@@ -110,38 +112,15 @@ void InprocLauncher::tick() {
 }
 
 bool InprocLauncher::check_end(double t) {
-  const launch::Scenario& s = plan_.scenario;
-  const msg::GroundTruth& truth = flight_.truth();
-  const auto& p = truth.p_WB();
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (p[i] < s.arena_min[i] || p[i] > s.arena_max[i]) {
-      end("crashed", "left the arena at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
-                         std::to_string(p[2]) + ") m");
-      return true;
-    }
-  }
-  if (std::isfinite(truth.touchdown_speed_mps()) && truth.touchdown_speed_mps() > s.crash_speed_mps) {
-    end("crashed", "hit the ground at " + std::to_string(truth.touchdown_speed_mps()) + " m/s");
-    return true;
-  }
   const auto& status = flight_.status();
   if (status && status->plan_id() == plan_.flightplan.id && status->flightplan_done() && done_at_ns_ < 0) {
     done_at_ns_ = flight_.now_ns();
     event("flightplan-done", "after " + std::to_string(t) + " s");
   }
-  if (s.end == "duration" && t >= s.timeout_s) {
-    end("completed", "");
-    return true;
-  }
-  if (s.end == "flightplan" && done_at_ns_ >= 0 && static_cast<double>(flight_.now_ns() - done_at_ns_) * 1e-9 >= s.settle_s) {
-    end("completed", "");
-    return true;
-  }
-  if (t >= s.timeout_s) {
-    end("timeout", "the flightplan was not done after " + std::to_string(s.timeout_s) + " s");
-    return true;
-  }
-  return false;
+  const double done_for_s = done_at_ns_ < 0 ? -1.0 : ns_to_s(flight_.now_ns() - done_at_ns_);
+  const auto e = launch::flight_end(plan_.scenario, &flight_.truth(), t, done_for_s);
+  if (e) end(e->outcome, e->detail);
+  return e.has_value();
 }
 
 void InprocLauncher::print_progress(double t) {

@@ -14,6 +14,7 @@
 #include "common/time.hpp"
 #include "components/guidance/flightplan_msg.hpp"
 #include "tools/inproc/inproc_launch.hpp"
+#include "tools/launch/flight_end.hpp"
 #include "tools/launch/run_directory.hpp"
 #include "tools/launch/run_events.hpp"
 #include "tools/launch/run_plan.hpp"
@@ -181,39 +182,16 @@ void Launcher::tick(std::int64_t now_ns) {
 }
 
 bool Launcher::check_end(std::int64_t now_ns, double t) {
-  const Scenario& s = plan_.scenario;
-  if (const auto truth = topics_->truth_sub->latest()) {
-    const auto& p = truth->p_WB();
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (p[i] < s.arena_min[i] || p[i] > s.arena_max[i]) {
-        end("crashed", "left the arena at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
-                           std::to_string(p[2]) + ") m");
-        return true;
-      }
-    }
-    if (std::isfinite(truth->touchdown_speed_mps()) && truth->touchdown_speed_mps() > s.crash_speed_mps) {
-      end("crashed", "hit the ground at " + std::to_string(truth->touchdown_speed_mps()) + " m/s");
-      return true;
-    }
-  }
   const auto status = topics_->status_sub->latest();
   if (status && status->plan_id() == plan_.flightplan.id && status->flightplan_done() && done_at_ns_ < 0) {
     done_at_ns_ = now_ns;
     events_.add("flightplan-done", "after " + std::to_string(t) + " s");
   }
-  if (s.end == "duration" && t >= s.timeout_s) {
-    end("completed", "");
-    return true;
-  }
-  if (s.end == "flightplan" && done_at_ns_ >= 0 && ns_to_s(now_ns - done_at_ns_) >= s.settle_s) {
-    end("completed", "");
-    return true;
-  }
-  if (t >= s.timeout_s) {
-    end("timeout", "the flightplan was not done after " + std::to_string(s.timeout_s) + " s");
-    return true;
-  }
-  return false;
+  const auto truth = topics_->truth_sub->latest();
+  const double done_for_s = done_at_ns_ < 0 ? -1.0 : ns_to_s(now_ns - done_at_ns_);
+  const auto e = flight_end(plan_.scenario, truth ? &*truth : nullptr, t, done_for_s);
+  if (e) end(e->outcome, e->detail);
+  return e.has_value();
 }
 
 void Launcher::print_progress(double t) {
