@@ -8,6 +8,7 @@
 #include "sim/imu.hpp"
 #include "sim/plant.hpp"
 #include "components/plant/plant_node_params.hpp"
+#include "components/plant/truth_msg.hpp"
 #include "vehicle/vehicle_file.hpp"
 
 #include <cmath>
@@ -64,18 +65,7 @@ class PlantNode {
   void tick(std::int64_t stamp_ns) {
     take_commands(stamp_ns);
     for (int i = 0; i < p_.substeps; ++i) plant_.step(dt_s_ / p_.substeps, cmd_radps_);
-    const PlantState& s = plant_.state();
-
-    msg::GroundTruth truth;
-    truth.stamp_ns(static_cast<std::uint64_t>(stamp_ns));
-    truth.p_WB(to_array(s.p_WB));
-    truth.v_WB_W(to_array(s.v_WB_W));
-    truth.a_WB_W(to_array(plant_.a_WB_W()));
-    truth.q_WB(to_array(s.q_WB));
-    truth.w_WB_B(to_array(s.w_WB_B));
-    truth.rotor_speed_radps(to_array(s.rotor_speed_radps));
-    truth.on_ground(plant_.on_ground());
-    truth.touchdown_speed_mps(plant_.touchdown_count() ? plant_.last_touchdown_speed_mps() : std::nan(""));
+    msg::GroundTruth truth = plant::truth_msg(plant_, stamp_ns);
     truth_pub_->publish(truth);
 
     const ImuSample m = imu_.sample(plant_, dt_s_);

@@ -12,6 +12,7 @@
 #include "components/guidance/step_msgs.hpp"
 #include "components/estimator/state_msg.hpp"
 #include "components/mocap/pose_msg.hpp"
+#include "components/plant/truth_msg.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -76,18 +77,8 @@ Eigen::Vector4d InprocFlight::tick(const tools::HarnessTick& t) {
 }
 
 void InprocFlight::publish_truth(const tools::HarnessTick& t) {
-  const sim::Plant& plant = harness_.plant();
-  const sim::PlantState& s = t.truth;
+  truth_ = plant::truth_msg(harness_.plant(), now_ns_);
   truth_.seq(truth_seq_++);
-  truth_.stamp_ns(static_cast<std::uint64_t>(now_ns_));
-  truth_.p_WB(to_array(s.p_WB));
-  truth_.v_WB_W(to_array(s.v_WB_W));
-  truth_.a_WB_W(to_array(plant.a_WB_W()));
-  truth_.q_WB(to_array(s.q_WB));
-  truth_.w_WB_B(to_array(s.w_WB_B));
-  truth_.rotor_speed_radps(to_array(s.rotor_speed_radps));
-  truth_.on_ground(plant.on_ground());
-  truth_.touchdown_speed_mps(plant.touchdown_count() ? plant.last_touchdown_speed_mps() : std::nan(""));
   rec_.add(topics::kTruth.name, truth_, now_ns_);
 
   imu_msg_.seq(imu_seq_++);
