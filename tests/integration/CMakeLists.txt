@@ -280,3 +280,10 @@ foreach(mode secured unsecured)
   set_tests_properties(scenario.security.${mode} PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE)
   swiftlet_domain_lock(scenario.security.${mode} ${domain})
 endforeach()
+# A component silent on its first secured start (a lost handshake): restarted, the flight completes.
+swiftlet_pool_domain(domain)
+add_test(NAME scenario.security.restart_unheard
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/secure_restart.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/forward.yaml ${CMAKE_BINARY_DIR}/test-runs/security-restart ${domain})
+set_tests_properties(scenario.security.restart_unheard PROPERTIES LABELS scenario TIMEOUT 240 RUN_SERIAL TRUE)
+swiftlet_domain_lock(scenario.security.restart_unheard ${domain})

@@ -41,6 +41,11 @@ namespace swiftlet::launch {
 
 namespace {
 
+// Real time: how long the launcher waits for every component's first Health, and, in a secured
+// run, after how long it restarts the ones it has not heard from (once).
+constexpr std::chrono::seconds kHealthTimeout{30};
+constexpr std::chrono::seconds kSecuredRestartAfter{10};
+
 // The launcher's DDS side: what its loop reads and writes.
 struct LauncherTopics {
   LauncherTopics(Node& node, const RunPlan& plan) {
@@ -210,19 +215,35 @@ void Launcher::print_progress(double t) {
 
 bool Launcher::wait_for_health(const LauncherTopics& topics) {
   if (plan_.lockstep) return true;  // the clock master waits for every follower itself
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  bool discovered = false;
-  while (!discovered && std::chrono::steady_clock::now() < deadline) {
+  using Clock = std::chrono::steady_clock;
+  const auto first_start = Clock::now();
+  auto deadline = first_start + kHealthTimeout;
+  bool restarted = false;
+  while (Clock::now() < deadline) {
     {
       std::lock_guard lock(mutex_);
       if (!outcome_.empty()) return false;
     }
-    discovered = std::all_of(plan_.components.begin(), plan_.components.end(),
-                             [&](const PlannedComponent& c) { return !c.spec.start || topics.has_health(c.spec.name); });
+    std::vector<const PlannedComponent*> unheard;
+    for (const auto& c : plan_.components) {
+      if (c.spec.start && !topics.has_health(c.spec.name)) unheard.push_back(&c);
+    }
+    if (unheard.empty()) return true;
+    // Debian's Fast DDS 2.9 does not repeat a lost DDS-Security handshake, so a secured pair it
+    // lost stays unmatched for the whole run (docs/security.md); a new participant handshakes anew.
+    if (!plan_.keystore.empty() && !restarted && Clock::now() - first_start >= kSecuredRestartAfter) {
+      restarted = true;
+      for (const auto* c : unheard) {
+        supervisor_.restart_now(*c, "no health within " + std::to_string(kSecuredRestartAfter.count()) +
+                                        " s of a secured start (a lost DDS-Security handshake)");
+      }
+      deadline = Clock::now() + kHealthTimeout;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return discovered;
+  return false;
 }
+
 
 // The run's DDS participant, executor and loop: from the components' start to the end of the
 // loop. Everything of the node is gone when it returns; the components may still run.
@@ -252,7 +273,7 @@ void Launcher::fly(Node& node) {
   wall_start_ = std::chrono::steady_clock::now();
   supervisor_.start_all();
   const bool discovered = wait_for_health(topics);
-  if (!discovered) end("aborted", "not every component published its health within 30 s");
+  if (!discovered) end("aborted", "not every component published its health within " + std::to_string(kHealthTimeout.count()) + " s");
   if (discovered && !plan_.lockstep) {
     // Start-up time to all-discovered: what security costs a run before it flies (docs/security.md).
     char detail[96];

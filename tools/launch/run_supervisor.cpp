@@ -168,6 +168,12 @@ void RunSupervisor::end_component(const PlannedComponent* c, bool kill) {
   }
 }
 
+void RunSupervisor::restart_now(const PlannedComponent& c, const std::string& why) {
+  events_.add("restart", c.spec.name + ": " + why);
+  end_component(&c, false);
+  start(c);
+}
+
 void RunSupervisor::apply_fault(const Fault& f) {
   const PlannedComponent* c = plan_.find(f.component);
   if (f.kind == "link_down") {

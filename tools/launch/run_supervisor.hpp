@@ -43,6 +43,9 @@ class RunSupervisor {
   /// At every step of the run loop at now_ns, t_s s into the flight: the faults due, swaps waiting for
   /// their replacement, restarts waiting for their stop.
   void step(std::int64_t now_ns, double t_s);
+  /// Real time, before the flight: stops c and starts it again, as a new DDS participant with new
+  /// DDS-Security handshakes; why goes into the run's events.
+  void restart_now(const PlannedComponent& c, const std::string& why);
   /// A `swiftlet ctl` command (swap, kill, stop, start, restart) with its arguments: what was
   /// done, or with ok false why it was refused.
   std::string request(const std::string& command, const std::string& args, bool& ok);
