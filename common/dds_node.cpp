@@ -1,6 +1,7 @@
 #include "common/dds_node.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 
 namespace swiftlet {
 
@@ -85,7 +87,58 @@ std::mutex& dds_lifecycle_mutex() {
   return mutex;
 }
 
-Node::Node(NodeOptions options) : options_(std::move(options)) {
+// The remote participants this one knows, by GUID prefix. Fast DDS 2.9 now and then never
+// completes a DDS-Security handshake between two participants, and neither side says so; what
+// each has found is what tells the launcher which pair was lost.
+class Node::PeerListener : public dds::DomainParticipantListener {
+ public:
+  explicit PeerListener(bool secured) : secured_(secured) {}
+
+  void on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string key = prefix(info.info.m_guid);
+    std::lock_guard lock(mutex_);
+    if (info.status == Info::DISCOVERED_PARTICIPANT || info.status == Info::CHANGED_QOS_PARTICIPANT) {
+      names_[key] = info.info.m_participantName.to_string();
+    } else {
+      names_.erase(key);
+      authenticated_.erase(key);
+    }
+  }
+
+  void onParticipantAuthentication(dds::DomainParticipant*,
+                                   eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    const std::string key = prefix(info.guid);
+    std::lock_guard lock(mutex_);
+    if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::AUTHORIZED_PARTICIPANT) {
+      authenticated_.insert(key);
+    } else {
+      authenticated_.erase(key);
+    }
+  }
+
+  std::vector<std::string> peers() const {
+    std::set<std::string> out;
+    std::lock_guard lock(mutex_);
+    for (const auto& [key, name] : names_) {
+      if (!secured_ || authenticated_.count(key)) out.insert(name);
+    }
+    return {out.begin(), out.end()};
+  }
+
+ private:
+  static std::string prefix(const eprosima::fastrtps::rtps::GUID_t& guid) {
+    return std::string(reinterpret_cast<const char*>(guid.guidPrefix.value), eprosima::fastrtps::rtps::GuidPrefix_t::size);
+  }
+
+  const bool secured_;
+  mutable std::mutex mutex_;
+  std::map<std::string, std::string> names_;  // prefix -> participant name, as discovered
+  std::set<std::string> authenticated_;       // prefixes authenticated (secured runs)
+};
+
+Node::Node(NodeOptions options)
+    : options_(std::move(options)), peer_listener_(std::make_unique<PeerListener>(options_.credentials.secured())) {
   if (options_.domain_id < 0 || options_.domain_id > 232) {
     throw DdsError("domain id " + std::to_string(options_.domain_id) + " is out of range; allowed: [0, 232]");
   }
@@ -116,7 +169,7 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   }
   {
     std::lock_guard lifecycle(dds_lifecycle_mutex());
-    participant_ = factory->create_participant(options_.domain_id, pqos);
+    participant_ = factory->create_participant(options_.domain_id, pqos, peer_listener_.get(), dds::StatusMask::none());
   }
   if (!participant_ && options_.credentials.secured()) {
     throw KeystoreError("cannot create a DDS participant on domain " + std::to_string(options_.domain_id) +
@@ -127,7 +180,12 @@ Node::Node(NodeOptions options) : options_(std::move(options)) {
   guid_prefix_ = participant_->guid().guidPrefix;
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-  if (!publisher_ || !subscriber_) throw DdsError("cannot create the DDS publisher/subscriber");
+  if (!publisher_ || !subscriber_) {
+    std::lock_guard lifecycle(dds_lifecycle_mutex());
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);  // before peer_listener_, which it calls, is gone
+    throw DdsError("cannot create the DDS publisher/subscriber");
+  }
 }
 
 Node::~Node() {
@@ -138,6 +196,8 @@ Node::~Node() {
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
+
+std::vector<std::string> Node::peers() const { return peer_listener_->peers(); }
 
 dds::Topic* Node::find_or_create_topic(const std::string& topic, const std::string& type_name,
                                        const std::function<dds::TopicDataType*()>& make) {

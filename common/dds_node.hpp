@@ -150,6 +150,11 @@ class Node {
     return sub;
   }
 
+  /// Names of the other participants of the domain this one has discovered (in a secured run:
+  /// only those it has also authenticated), sorted, each once. The launcher holds a secured
+  /// flight until every pair has found each other (docs/security.md).
+  std::vector<std::string> peers() const;
+
   /// Samples published so far per topic by this node's writers.
   std::map<std::string, std::uint64_t> published_counts() const;
   /// Every reader of this node (lockstep gating).
@@ -191,7 +196,10 @@ class Node {
   void add(GatedReader* r);
   void remove(GatedReader* r);
 
+  class PeerListener;
+
   NodeOptions options_;
+  std::unique_ptr<PeerListener> peer_listener_;  // outlives participant_, which calls it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastrtps::rtps::GuidPrefix_t guid_prefix_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

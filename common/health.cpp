@@ -62,6 +62,10 @@ void HealthReporter::publish(std::int64_t stamp_ns) {
     c.count(d.count);
     h.drops().push_back(c);
   }
+  for (const auto& peer : node_.peers()) {
+    if (h.peers().size() >= 32) break;
+    h.peers().push_back(peer.substr(0, 31));
+  }
   pub_->publish(h);
 }
 

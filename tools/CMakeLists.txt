@@ -21,6 +21,7 @@ add_library(swiftlet_launch STATIC
   launch/run_plan.cpp
   launch/flightplan_limits.cpp
   launch/run_supervisor.cpp
+  launch/secured_start.cpp
   launch/run_directory.cpp
   launch/launcher.cpp
   launch/hosted_component.cpp

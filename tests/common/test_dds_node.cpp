@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -59,6 +60,22 @@ TEST(DdsNode, SourcedCallbackGetsTheWritersWriteTime) {
   // A millisecond either side: the DDS clock may round; what matters is the system clock.
   EXPECT_GE(seen[0].first, before - 1'000'000);
   EXPECT_LE(seen[0].first, seen[0].second + 1'000'000);
+}
+
+// The names the launcher checks a secured start with (tools/launch/secured_start.hpp); a node
+// that leaves is dropped from its peers' lists.
+TEST(DdsNode, KnowsItsPeersByName) {
+  Node a(NodeOptions{"peer-a", 23, ""});
+  auto has = [](const Node& n, const std::string& name) {
+    const auto p = n.peers();
+    return std::find(p.begin(), p.end(), name) != p.end();
+  };
+  {
+    Node b(NodeOptions{"peer-b", 23, ""});
+    ASSERT_TRUE(wait_for([&] { return has(a, "peer-b") && has(b, "peer-a"); }));
+    EXPECT_FALSE(has(a, "peer-a"));  // not itself
+  }
+  EXPECT_TRUE(wait_for([&] { return !has(a, "peer-b"); }));
 }
 
 TEST(DdsNode, QueueOverflowIsCounted) {

@@ -25,8 +25,10 @@ fi
 "$cli" launch "$scenario" --realtime --no-report --domain "$domain" --out "$out/run" "${secure[@]}" \
   > "$out/launch.log" 2>&1 &
 launch=$!
-# Into the flight: every process discovered (the launcher waits for that) and the first leg begun.
-sleep 6
+# Into the flight: every process discovered (the launcher waits for that; a secured start may
+# restart a process whose handshake was lost, docs/security.md) and the first leg begun.
+for _ in $(seq 600); do grep -q "discovered: every component" "$out/launch.log" && break; sleep 0.1; done
+sleep 2
 
 expect_rc() {  # what, expected exit code, stderr file, command...
   local what="$1" want="$2" err="$3"; shift 3
@@ -40,6 +42,9 @@ if [ "$mode" = secured ]; then
   check "no credentials: no topic seen" mentions "$out/list-anonymous.txt" "no topics discovered"
   "$cli" topic list --domain "$domain" --wait 2 --keystore "$ks" > "$out/list-operator.txt" 2>&1
   check "operator: sees attitude/motor_command" mentions "$out/list-operator.txt" "attitude/motor_command"
+  # Early, while the flight surely lasts: the checks below take 10-15 s of a 16 s flight.
+  expect_rc "operator: param set works" 0 "$out/param-operator.err" \
+    "$cli" param set mocap.mocap.latency_s 0.011 --domain "$domain" --keystore "$ks" --timeout 10
   expect_rc "no credentials: ctl kill attitude reaches no launcher" 1 "$out/kill.err" \
     "$cli" ctl kill attitude --domain "$domain" --timeout 2
   expect_rc "no credentials: a motor-command writer matches no reader" 1 "$out/anon-motor.err" \
@@ -54,8 +59,6 @@ if [ "$mode" = secured ]; then
     "$cli" param set mocap.mocap.latency_s 0.2 --domain "$domain" --keystore "$ks" --enclave mocap
   check "... not permitted to write param/request" mentions "$out/param-mocap.err" \
     "not permitted by the keystore's permissions: enclave 'mocap' may not publish 'param/request'"
-  expect_rc "operator: param set works" 0 "$out/param-operator.err" \
-    "$cli" param set mocap.mocap.latency_s 0.011 --domain "$domain" --keystore "$ks" --timeout 10
   wait $launch; rc=$?
   check "the secured flight completes (launch exit $rc)" test $rc -eq 0
   check "metrics.json: outcome completed" grep -q '"outcome": "completed"' "$out/run/metrics.json"
@@ -83,7 +86,7 @@ fi
 # of 8 secured runs on the 2-core VM, 2026-12-19 (docs/security.md, Known limits). Such a run is
 # flown once more, and says so; any other failure, or a second one, fails the test.
 handshake_lost() {
-  grep -q "not every component published its health" "$out/launch.log" ||
+  grep -q "not every pair of secured participants found each other" "$out/launch.log" ||
     grep -q "no ground truth (sim/truth) in the recording" "$out/launch.log"
 }
 if [ "$failed" -ne 0 ] && [ "$mode" = secured ] && [ -z "${SECURE_FLIGHT_RETRY:-}" ] && handshake_lost; then

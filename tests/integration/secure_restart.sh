@@ -35,8 +35,11 @@ for kind, detail in sqlite3.connect(sys.argv[1]).execute("select kind, detail fr
     print(f"{kind}\t{detail}")
 PY
 check "the flight completes after the restart (launch exit $rc)" test $rc -eq 0
-check "the events name the restart and why" grep -qF \
-  "$(printf 'restart\tmocap: no health within 10 s of a secured start (a lost DDS-Security handshake)')" "$out/events.txt"
+# Another pair may have lost its handshake as well (then named in the same reason) and be
+# restarted beside the mocap.
+check "the events name the restart and why" grep -qP \
+  '^restart\tmocap: 10 s after a secured start: (.*, )?mocap not heard from(, .*)? \(a lost DDS-Security handshake\)$' \
+  "$out/events.txt"
 discovered=$(grep -oP '^discovered\t.* \K[0-9.]+(?= s after)' "$out/events.txt")
 check "every component heard from more than 10 s after the first start (${discovered:-none} s)" \
   python3 -c "import sys; sys.exit(not float(sys.argv[1]) > 10)" "${discovered:-0}"

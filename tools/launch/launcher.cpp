@@ -19,6 +19,7 @@
 #include "tools/launch/run_events.hpp"
 #include "tools/launch/run_plan.hpp"
 #include "tools/launch/run_supervisor.hpp"
+#include "tools/launch/secured_start.hpp"
 #include "tools/report/metrics.hpp"
 
 #include <fcntl.h>
@@ -42,9 +43,11 @@ namespace swiftlet::launch {
 namespace {
 
 // Real time: how long the launcher waits for every component's first Health, and, in a secured
-// run, after how long it restarts the ones it has not heard from (once).
+// run, after how long it restarts one side of each pair that has not found each other, and how
+// many times.
 constexpr std::chrono::seconds kHealthTimeout{30};
 constexpr std::chrono::seconds kSecuredRestartAfter{10};
+constexpr int kSecuredRestarts = 3;
 
 // The launcher's DDS side: what its loop reads and writes.
 struct LauncherTopics {
@@ -66,6 +69,22 @@ struct LauncherTopics {
     const auto h = health.find(component);
     return h != health.end() && h->second->received() > 0;
   }
+  /// Each component's peers from its latest Health; nullopt for one not heard from.
+  PeersSeen peers_seen(const std::vector<std::string>& components) const {
+    PeersSeen out;
+    for (const auto& c : components) {
+      const auto h = health.find(c);
+      const auto latest = h == health.end() ? std::nullopt : h->second->latest();
+      if (!latest) {
+        out[c] = std::nullopt;
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& p : latest->peers()) names.push_back(p.to_string());
+      out[c] = std::move(names);
+    }
+    return out;
+  }
 
   std::unique_ptr<Subscriber<msg::GuidanceStatus>> status_sub;
   std::unique_ptr<Subscriber<msg::GroundTruth>> truth_sub;
@@ -86,7 +105,9 @@ class Launcher {
 
  private:
   void fly(Node& node);
-  bool wait_for_health(const LauncherTopics& topics);
+  /// Real time: until every component is heard from (secured: and every pair has found each
+  /// other); "" then, else why not.
+  std::string wait_for_health(const LauncherTopics& topics);
   void end(const std::string& outcome, const std::string& detail);
   void tick(std::int64_t now_ns);
   /// The end of the run from the truth and guidance's status: crashed, completed or timed out.
@@ -213,37 +234,46 @@ void Launcher::print_progress(double t) {
   std::cerr << line << std::flush;
 }
 
-bool Launcher::wait_for_health(const LauncherTopics& topics) {
-  if (plan_.lockstep) return true;  // the clock master waits for every follower itself
+std::string Launcher::wait_for_health(const LauncherTopics& topics) {
+  if (plan_.lockstep) return {};  // the clock master waits for every follower itself
   using Clock = std::chrono::steady_clock;
-  const auto first_start = Clock::now();
-  auto deadline = first_start + kHealthTimeout;
-  bool restarted = false;
+  const bool secured = !plan_.keystore.empty();
+  std::vector<std::string> started;
+  for (const auto& c : plan_.components) {
+    if (c.spec.start) started.push_back(c.spec.name);
+  }
+  auto last_start = Clock::now();
+  auto deadline = last_start + kHealthTimeout;
+  int restarts = 0;
+  PeersSeen peers;
   while (Clock::now() < deadline) {
     {
       std::lock_guard lock(mutex_);
-      if (!outcome_.empty()) return false;
+      if (!outcome_.empty()) return "the run ended while starting";
     }
-    std::vector<const PlannedComponent*> unheard;
-    for (const auto& c : plan_.components) {
-      if (c.spec.start && !topics.has_health(c.spec.name)) unheard.push_back(&c);
-    }
-    if (unheard.empty()) return true;
-    // Debian's Fast DDS 2.9 does not repeat a lost DDS-Security handshake, so a secured pair it
-    // lost stays unmatched for the whole run (docs/security.md); a new participant handshakes anew.
-    if (!plan_.keystore.empty() && !restarted && Clock::now() - first_start >= kSecuredRestartAfter) {
-      restarted = true;
-      for (const auto* c : unheard) {
-        supervisor_.restart_now(*c, "no health within " + std::to_string(kSecuredRestartAfter.count()) +
-                                        " s of a secured start (a lost DDS-Security handshake)");
-      }
-      deadline = Clock::now() + kHealthTimeout;
+    peers = topics.peers_seen(started);
+    // Unsecured, being heard from is enough: discovery repeats until every pair has matched.
+    // Secured, Fast DDS 2.9 does not repeat a lost handshake (docs/security.md): a lost pair
+    // stays lost until one side is a new participant.
+    const bool ready = secured ? components_to_restart(started, peers).empty()
+                               : std::all_of(started.begin(), started.end(), [&](const auto& c) { return peers[c].has_value(); });
+    if (ready) return {};
+    // A restarted participant's own handshakes can be lost again (seen on the 2-core VM under
+    // load, 2026-12-23): up to kSecuredRestarts rounds, kSecuredRestartAfter apart.
+    if (secured && restarts < kSecuredRestarts && Clock::now() - last_start >= kSecuredRestartAfter) {
+      ++restarts;
+      const std::string why = std::to_string(kSecuredRestartAfter.count()) + " s after a secured start: " +
+                              describe_lost_pairs(started, peers) + " (a lost DDS-Security handshake)";
+      for (const auto& name : components_to_restart(started, peers)) supervisor_.restart_now(*plan_.find(name), why);
+      last_start = Clock::now();
+      deadline = last_start + kHealthTimeout;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  return false;
+  const std::string within = " within " + std::to_string(kHealthTimeout.count()) + " s";
+  if (!secured) return "not every component published its health" + within;
+  return "not every pair of secured participants found each other" + within + ": " + describe_lost_pairs(started, peers);
 }
-
 
 // The run's DDS participant, executor and loop: from the components' start to the end of the
 // loop. Everything of the node is gone when it returns; the components may still run.
@@ -272,8 +302,9 @@ void Launcher::fly(Node& node) {
   }
   wall_start_ = std::chrono::steady_clock::now();
   supervisor_.start_all();
-  const bool discovered = wait_for_health(topics);
-  if (!discovered) end("aborted", "not every component published its health within " + std::to_string(kHealthTimeout.count()) + " s");
+  const std::string not_discovered = wait_for_health(topics);
+  const bool discovered = not_discovered.empty();
+  if (!discovered) end("aborted", not_discovered);
   if (discovered && !plan_.lockstep) {
     // Start-up time to all-discovered: what security costs a run before it flies (docs/security.md).
     char detail[96];
