@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <thread>
@@ -15,9 +16,23 @@ namespace swiftlet::tools {
 
 std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::ParamOp op, const std::string& key,
                                    const std::string& value, double timeout_s, const Credentials& credentials) {
-  Node node(NodeOptions{"param-" + std::to_string(getpid()), domain, "", -1, true, credentials});
-  auto requests = node.publisher(topics::kParamRequest);
-  auto replies = node.subscriber(topics::kParamReply, 64);
+  // In a secured run Fast DDS 2.9 now and then never completes this participant's handshake with
+  // the target (docs/security.md); a new participant handshakes anew. Responders answer a
+  // repeated request_id without acting again, so the request keeps its id across participants.
+  // A secured handshake takes 1-3 s on the 2-core VM, longer under load: renewing sooner would
+  // cut off one that was still going.
+  auto renew_after = std::chrono::seconds(5);
+  struct Client {
+    Node node;
+    std::unique_ptr<Publisher<msg::ParamRequest>> requests;
+    std::unique_ptr<Subscriber<msg::ParamReply>> replies;
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+    Client(int domain, const Credentials& credentials)
+        : node(NodeOptions{"param-" + std::to_string(getpid()), domain, "", -1, true, credentials}),
+          requests(node.publisher(topics::kParamRequest)),
+          replies(node.subscriber(topics::kParamReply, 64)) {}
+  };
+  auto client = std::make_unique<Client>(domain, credentials);
   msg::ParamRequest r;
   r.request_id((static_cast<std::uint64_t>(getpid()) << 32) ^ static_cast<std::uint64_t>(monotonic_ns()));
   r.target(target);
@@ -27,15 +42,25 @@ std::optional<msg::ParamReply> ask(int domain, const std::string& target, msg::P
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto next_send = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() < deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    if (credentials.secured() && now - client->started >= renew_after) {
+      const auto peers = client->node.peers();
+      if (std::find(peers.begin(), peers.end(), target) == peers.end()) {
+        client.reset();  // one participant of this process at a time
+        client = std::make_unique<Client>(domain, credentials);
+        next_send = std::chrono::steady_clock::now();
+        renew_after *= 2;
+      }
+    }
     // Resent until answered: discovery may not have matched the responder's reader when the
-    // first copy went out. Responders answer a repeated request_id without acting again.
-    if (std::chrono::steady_clock::now() >= next_send && requests->matched_subscribers() > 0) {
+    // first copy went out.
+    if (std::chrono::steady_clock::now() >= next_send && client->requests->matched_subscribers() > 0) {
       r.stamp_ns(static_cast<std::uint64_t>(system_ns()));
-      requests->publish(r);
+      client->requests->publish(r);
       next_send = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
     }
     std::optional<msg::ParamReply> answer;
-    replies->drain([&](const msg::ParamReply& a) {
+    client->replies->drain([&](const msg::ParamReply& a) {
       if (a.request_id() == r.request_id() && a.responder().to_string() == target) answer = a;
     });
     if (answer) return answer;
