@@ -25,6 +25,7 @@ Eigen::Quaterniond yaw_only(const Eigen::Quaterniond& q_WB) {
 }  // namespace
 
 Plant::Plant(const VehicleParams& params) : params_(params), inertia_inv_(params.inertia_kgm2.cwiseInverse()) {
+  for (int i = 0; i < 4; ++i) rotor_position_B_m_[i] = params_.rotor_position_B_m(i);
   reset(PlantState{});
 }
 
@@ -68,7 +69,7 @@ Plant::Vec17 Plant::derivative(const Vec17& x) const {
   double h_rotors_z = 0.0;  // angular momentum of the rotors relative to the body, along z_B
   for (int i = 0; i < 4; ++i) {
     const double s = params_.rotor_spin[i];
-    tau_B += params_.rotor_position_B_m(i).cross(Eigen::Vector3d(0.0, 0.0, -rotor_T[i]));
+    tau_B += rotor_position_B_m_[i].cross(Eigen::Vector3d(0.0, 0.0, -rotor_T[i]));
     tau_B.z() -= s * (params_.rotor_torque_coefficient * rotor_w[i] * rotor_w[i] +
                       params_.rotor_inertia_kgm2 * rotor_wdot[i]);
     h_rotors_z += s * params_.rotor_inertia_kgm2 * rotor_w[i];

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstdint>
 
 namespace swiftlet::sim {
@@ -65,6 +66,9 @@ class Plant {
 
   VehicleParams params_;
   Eigen::Vector3d inertia_inv_;
+  // params_.rotor_position_B_m(i), m body FRD: its cos and sin are a third of derivative()'s
+  // cost if taken at every evaluation (callgrind of an --inproc rectangle, 2026-12-23).
+  std::array<Eigen::Vector3d, 4> rotor_position_B_m_;
   PlantState state_;
   Eigen::Vector4d cmd_radps_{Eigen::Vector4d::Zero()};
   Eigen::Vector3d f_dist_W_{Eigen::Vector3d::Zero()};    // N
