@@ -375,7 +375,16 @@ function flatten(obj, structName, defsByName, prefixRow, children, parentKey) {
       if (f.arrayLengths) {
         Array.from(v).forEach((x, i) => out.push([`${f.name}_${i}`, f, x]));
       } else {
-        out.push([f.name, { ...f, sequenceOfPrimitives: true }, v]); // not in the CSV export
+        // A sequence of strings or numbers: a count, and a child table with one "value" column.
+        out.push([`${f.name}_count`, { type: "uint64", name: `${f.name}_count` }, BigInt(v.length)]);
+        Array.from(v).forEach((x, i) => {
+          (children[f.name] ??= []).push([
+            ["parent_seq", { type: "uint64" }, parentKey.seq],
+            ["parent_stamp_ns", { type: "uint64" }, parentKey.stamp],
+            ["index", { type: "uint64" }, BigInt(i)],
+            ["value", f, x],
+          ]);
+        });
       }
     } else if (f.isComplex) {
       out.push(...flatten(v, f.type, defsByName, "", children, parentKey).map(([n, ff, x]) => [`${f.name}_${n}`, ff, x]));
@@ -387,10 +396,9 @@ function flatten(obj, structName, defsByName, prefixRow, children, parentKey) {
 }
 
 // Columns of a message that the CSV export leaves out by design: solve_time_ns in a lockstep
-// recording (wall time; the MCAP export writes it as 0 there) and sequences of strings.
+// recording (wall time; the MCAP export writes it as 0 there).
 function leftOutByDesign(name, field, value, header) {
   if (name === "solve_time_ns" && header.includes("recv_ns")) return BigInt(value) === 0n ? true : "solve_time_ns is not 0 in a lockstep export";
-  if (field.sequenceOfPrimitives) return true;
   return false;
 }
 
@@ -466,7 +474,7 @@ for (const [topic, d] of decoded) {
   // Child tables: every nested sequence has one, header row even when empty.
   const def = defsByName.get(d.schema.name);
   for (const f of def.definitions) {
-    if (!(f.isComplex && f.isArray)) continue;
+    if (!f.isArray || f.arrayLengths) continue;
     const name = `${stem(topic)}_${f.name}.csv`;
     const t = readTable(name);
     if (!t) {

@@ -155,8 +155,8 @@ TEST(Export, HeadersAndRowsOfEveryType) {
             "parent_seq,parent_stamp_ns,index,p_W_0,p_W_1,p_W_2,speed_mps,acceptance_radius_m,heading_rad,controller");
   ASSERT_EQ(wps.rows.size(), 2u);
   EXPECT_EQ(joined(wps.rows[1]), "0,0,1,1,2,-1,2,0,0,pid");
-  EXPECT_EQ(joined(table(t, "mocap_health.csv").header), "recv_ns,stamp_ns,seq,name,state,detail,loops_count,drops_count");
-  EXPECT_EQ(joined(table(t, "mocap_health.csv").rows[0]), "81,80,4,mocap,HEALTH_DEGRADED,say \"hi\",0,1");
+  EXPECT_EQ(joined(table(t, "mocap_health.csv").header), "recv_ns,stamp_ns,seq,name,state,detail,loops_count,drops_count,peers_count");
+  EXPECT_EQ(joined(table(t, "mocap_health.csv").rows[0]), "81,80,4,mocap,HEALTH_DEGRADED,say \"hi\",0,1,0");
   EXPECT_EQ(joined(table(t, "mocap_health_loops.csv").header),
             "parent_seq,parent_stamp_ns,index,name,target_hz,achieved_hz,period_error_p99_us");
   EXPECT_TRUE(table(t, "mocap_health_loops.csv").rows.empty());
