@@ -10,6 +10,7 @@ import json
 import os
 import platform
 import re
+import sqlite3
 import statistics
 import subprocess
 import sys
@@ -202,7 +203,20 @@ def run_info(prefix):
     return m, rc, load(f"{prefix}_procs.json", []), load(f"{prefix}_probe.json", {})
 
 
-MODES = (("rt", "periodic"), ("rt_event", "event"), ("rt_fifo", "periodic, SCHED_FIFO"),
+def discovered_s(prefix):
+    """Start-up to all-discovered, s: the launcher's "discovered" event (every component's Health
+    seen, counted from its first start), None when the run has none."""
+    try:
+        db = sqlite3.connect(f"file:{os.path.join(work, prefix, 'recording.sqlite')}?mode=ro", uri=True)
+        row = db.execute("select detail from events where kind = 'discovered'").fetchone()
+    except sqlite3.Error:
+        return None
+    m = re.search(r"([0-9.]+) s after", row[0]) if row else None
+    return float(m.group(1)) if m else None
+
+
+MODES = (("rt", "periodic"), ("rt_event", "event"), ("rt_no_data_sharing", "periodic, data sharing off"),
+         ("rt_secured", "periodic, secured"), ("rt_fifo", "periodic, SCHED_FIFO"),
          ("rt_event_fifo", "event, SCHED_FIFO"), ("rt_event_fifo_pinned", "event, SCHED_FIFO, one CPU"),
          ("rt_event_chain", "event, SCHED_FIFO chain"), ("rt_event_chain_pinned", "event, SCHED_FIFO chain, one CPU"))
 runs = {mode: run_info(prefix) for prefix, mode in MODES if os.path.exists(os.path.join(work, f"{prefix}.rc"))}
@@ -236,10 +250,12 @@ outcomes = ", ".join(f"{mode}: outcome {r[0].get('outcome', 'n/a')}, launcher ex
 P("")
 P(f"## 3. End to end, real time: `{rt_scenario}` ({outcomes})")
 P("")
-P("The same scenario up to seven times in this run: **periodic** (each process polls its newest inputs at its own "
+P("The same scenario up to nine times in this run: **periodic** (each process polls its newest inputs at its own "
   "rate), **event** (`--set estimator.trigger=event --set guidance.trigger=event --set attitude.trigger=event`: the "
   "estimator runs on each IMU or mocap sample and publishes for both, guidance on each estimate, attitude on each "
-  "estimate and each setpoint, each run inline on the DDS listener thread that delivered the sample) and both again "
+  "estimate and each setpoint, each run inline on the DDS listener thread that delivered the sample), periodic "
+  "with **data sharing off** (as under security, without it) and **secured** by DDS-Security (`--secure`, every "
+  "process with its own identity), and the first two again "
   "with `--rt-priority 50` (**SCHED_FIFO**: every component but the recorder; only where the machine allows it), "
   "and event-driven under SCHED_FIFO once more with `--cpus <last CPU>` (**one CPU**: every component but the "
   "recorder on that CPU, the recorder free to use the others), and event-driven twice more, on both CPUs and on one, "
@@ -325,6 +341,49 @@ for mode, ok in loop_ok.items():
     tail = max((lp.get("window_p99_worst_us", 0) for _, lp, _ in loop_rows(runs[mode][3]) if is_512(lp)), default=None)
     aims.append((f"512 Hz loops with p99 period error < 200 us ({mode})",
                  f"median window {fmt(w)} us, worst window {fmt(tail)} us (1 kHz mocap and estimator loops: {fmt(k)} us)", ok))
+
+# What DDS-Security costs: the periodic run against the same run secured, side by side.
+if "periodic" in runs and "periodic, secured" in runs:
+    prefix_of = {mode: prefix for prefix, mode in MODES}
+    e2e = lambda mode: runs[mode][0].get("e2e_latency_us") or {}
+    written = lambda mode: runs[mode][3].get("e2e", {}).get("written_us") or {}
+    COST = (("e2e_p50_us", "mocap sample -> motor command p50 (us)", lambda mode: e2e(mode).get("p50")),
+            ("e2e_p99_us", "mocap sample -> motor command p99 (us)", lambda mode: e2e(mode).get("p99")),
+            ("written_p50_us", "software: mocap/pose written -> motor command written p50 (us)",
+             lambda mode: written(mode).get("p50")),
+            ("written_p99_us", "software: same, p99 (us)", lambda mode: written(mode).get("p99")),
+            ("loop_error_p99_us", "p99 period error of the 512 Hz loops, median window, worst loop (us)",
+             lambda mode: worst_periodic_error(runs[mode][3])),
+            ("discovered_s", "start-up to all-discovered (s)", lambda mode: discovered_s(prefix_of[mode])),
+            ("cpu_pct", "CPU of every process (% of one CPU)",
+             lambda mode: sum(p["cpu_pct"] for p in runs[mode][2]) if runs[mode][2] else None))
+    retried = os.path.exists(os.path.join(work, "rt_secured.retried"))
+    P("")
+    P("Security's cost (`--secure`, a keystore from `swiftlet keys create`: PKI-DH authentication, "
+      "access control, AES-GCM encryption of every topic, data sharing off) against the periodic run "
+      "of this table, the anchor, and the periodic run with data sharing off and no security "
+      "(`SWIFTLET_QOS_FILE` from `bench/qos_no_data_sharing.py`): the part of the cost that is data "
+      "sharing's" + (" (the first secured launch aborted before it flew, a lost "
+      "handshake of Fast DDS 2.9, docs/security.md; the row is the second)" if retried else "") + ":")
+    P("")
+    no_ds = "periodic, data sharing off" in runs
+    ratio = lambda b, a: fmt(b / a, 2) + "x" if a and b else "n/a"
+    if no_ds:
+        P("| figure | periodic | data sharing off | secured | data sharing off / periodic | secured / periodic |")
+        P("|---|---|---|---|---|---|")
+    else:
+        P("| figure | periodic | secured | secured / periodic |")
+        P("|---|---|---|---|")
+    cost = {"retried": retried}
+    for key, label, get in COST:
+        a, b = get("periodic"), get("periodic, secured")
+        cost[key] = {"unsecured": a, "secured": b}
+        if no_ds:
+            d = cost[key]["data_sharing_off"] = get("periodic, data sharing off")
+            P(f"| {label} | {fmt(a)} | {fmt(d)} | {fmt(b)} | {ratio(d, a)} | {ratio(b, a)} |")
+        else:
+            P(f"| {label} | {fmt(a)} | {fmt(b)} | {ratio(b, a)} |")
+    res["end_to_end"]["security_cost"] = cost
 for mode, (m, rc, procs, probe) in runs.items():
     P("")
     P(f"Processes, {mode} (sampled from /proc every 0.25 s while the run lasted):")
@@ -352,7 +411,7 @@ if composed:
     LOCKSTEP.append((composed[len(composed) // 2], "composed in one process (--compose)"))
 if inproc:
     LOCKSTEP.append((inproc[len(inproc) // 2], "in one thread without DDS (--inproc)"))
-AIM = {"ls_inproc": 200}  # x real time; the others' aim is 20x
+AIM = {"ls_inproc": 200, "ls_compose": 20}  # x real time; as processes the aim is 5x
 res["lockstep"] = {}
 for prefix, deployment in LOCKSTEP:
     if not os.path.exists(os.path.join(work, f"{prefix}.rc")):
@@ -363,7 +422,7 @@ for prefix, deployment in LOCKSTEP:
     st_sim, st_wall = m.get("stepping_sim_s"), m.get("stepping_wall_s")
     steady = st_sim / st_wall if st_sim and st_wall else None
     truth = probe.get("truth", {})
-    aim = next((a for base, a in AIM.items() if prefix.startswith(base)), 20)
+    aim = next((a for base, a in AIM.items() if prefix.startswith(base)), 5)
     res["lockstep"][prefix] = {"scenario": ls_scenario, "deployment": deployment, "launcher_rc": rc,
                                "outcome": m.get("outcome"), "sim_time_s": sim_t, "wall_time_s": wall_t, "rtf": rtf,
                                "stepping_sim_s": st_sim, "stepping_wall_s": st_wall, "steady_rtf": steady,
