@@ -159,6 +159,10 @@ TEST(RunPlan, RefusesRunsThatMustNotStart) {
   EXPECT_NE(refusal("failover", o).find("a kill fault on 'guidance' needs a process to kill"), std::string::npos);
   o = {};
   o.mode = "lockstep";
+  o.secure = std::filesystem::temp_directory_path().string();  // a directory: the mode is refused first
+  EXPECT_EQ(refusal("forward-sideways", o), "--secure: a secured run is a real-time one; run it with --realtime, or drop the keystore");
+  o = {};
+  o.mode = "lockstep";
   EXPECT_NE(refusal("forward-natnet", o).find("components.mocap: the NatNet path runs in real time only"),
             std::string::npos)
       << refusal("forward-natnet", o);

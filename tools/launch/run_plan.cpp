@@ -345,8 +345,8 @@ std::string RunPlan::configured(const ComponentSpec& c, const std::string& key) 
 namespace {
 
 // A secured run: the keystore exists, the run is one of processes (on threads of one process
-// every component could read every other's private key, so an identity would separate nothing),
-// and every process of the run has its enclave.
+// every component could read every other's private key, so an identity would separate nothing)
+// in real time, and every process of the run has its enclave.
 void plan_security(RunPlan& plan, const LaunchOptions& o) {
   const std::string& dir = o.secure.empty() ? plan.scenario.secure : o.secure;
   if (dir.empty()) return;
@@ -357,6 +357,11 @@ void plan_security(RunPlan& plan, const LaunchOptions& o) {
   }
   if (plan.compose) {
     throw ParamError(where + ": a secured run needs processes (one identity per process); drop --compose");
+  }
+  // The lockstep start-up cannot restart a participant whose handshake Fast DDS lost (the clock
+  // master would have to re-admit it), and simulation stays unsecured (docs/security.md).
+  if (plan.lockstep) {
+    throw ParamError(where + ": a secured run is a real-time one; run it with --realtime, or drop the keystore");
   }
   plan.keystore = fs::absolute(dir).lexically_normal().string();
   const auto have = keystore_enclaves(plan.keystore);
