@@ -62,9 +62,13 @@ void HealthReporter::publish(std::int64_t stamp_ns) {
     c.count(d.count);
     h.drops().push_back(c);
   }
-  for (const auto& peer : node_.peers()) {
-    if (h.peers().size() >= 32) break;
-    h.peers().push_back(peer.substr(0, 31));
+  // In lockstep the names would change at wall-clock moments (a killed participant's lease
+  // ending), and a recording must not depend on those.
+  if (!node_.gated()) {
+    for (const auto& peer : node_.peers()) {
+      if (h.peers().size() >= 32) break;
+      h.peers().push_back(peer.substr(0, 31));
+    }
   }
   pub_->publish(h);
 }
