@@ -155,7 +155,7 @@ void Launcher::end(const std::string& outcome, const std::string& detail) {
 void Launcher::take_ctl_requests() {
   if (!topics_->ctl_sub) return;
   topics_->ctl_sub->drain([&](const msg::ParamRequest& r) {
-    if (r.target().to_string() != "launcher") return;
+    if (r.target().to_string() != kLauncherParticipant) return;
     if (const auto it = ctl_answered_.find(r.request_id()); it != ctl_answered_.end()) {
       topics_->ctl_pub->publish(it->second);  // a resent request: answer again, do not act again
       return;
@@ -163,7 +163,7 @@ void Launcher::take_ctl_requests() {
     msg::ParamReply reply;
     reply.stamp_ns(static_cast<std::uint64_t>(executor_->now_ns()));
     reply.request_id(r.request_id());
-    reply.responder("launcher");
+    reply.responder(kLauncherParticipant);
     reply.key(r.key());
     const std::string command = r.key().to_string();
     bool ok = false;
@@ -360,8 +360,8 @@ int Launcher::run() {
   }
   ShutdownSignals signals([this](int) { end("interrupted", "SIGINT/SIGTERM to the launcher"); });
   {
-    Node node(NodeOptions{"launcher", plan_.domain, "", 0, /*data_sharing=*/!plan_.compose,
-                          Credentials{plan_.keystore, plan_.keystore.empty() ? "" : "launcher"}});
+    Node node(NodeOptions{kLauncherParticipant, plan_.domain, "", 0, /*data_sharing=*/!plan_.compose,
+                          Credentials{plan_.keystore, plan_.keystore.empty() ? "" : kLauncherParticipant}});
     fly(node);
   }
   supervisor_.end_all();
