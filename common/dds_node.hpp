@@ -17,6 +17,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/common/Time_t.h>
 
 #include <atomic>
 #include <chrono>
@@ -67,6 +68,13 @@ int domain_from_env(int fallback);
 /// The QoS file from SWIFTLET_QOS_FILE when set, else the one in the source tree's deploy/.
 std::string default_qos_file();
 
+/// Now by the clock Fast DDS stamps a sample's source timestamp with (CLOCK_REALTIME), in ns.
+inline std::int64_t source_clock_ns() {
+  eprosima::fastrtps::rtps::Time_t now;
+  eprosima::fastrtps::rtps::Time_t::now(now);
+  return now.to_ns();
+}
+
 /// The topic and count of one writer, for the lockstep clock (Clock carries per-topic counts).
 class CountedWriter {
  public:
@@ -84,6 +92,8 @@ class GatedReader {
   virtual ~GatedReader() = default;
   virtual const std::string& topic() const = 0;
   virtual std::uint64_t arrived() const = 0;
+  /// Of those, the ones written before `before_ns` (CLOCK_REALTIME ns; 0: all of them).
+  virtual std::uint64_t arrived_before(std::int64_t before_ns) const = 0;
   /// Writers currently matched (discovery).
   virtual int matched_writers() const = 0;
   /// Makes the first `count` arrived samples visible; every arrived sample when count is empty.
@@ -327,6 +337,11 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
   std::uint64_t received() const { return received_.load(); }
   /// Samples that arrived so far (visible or held back by the lockstep gate).
   std::uint64_t arrived() const override { return arrived_.load(); }
+  std::uint64_t arrived_before(std::int64_t before_ns) const override {
+    if (!gated_ || before_ns == 0) return arrived_.load();
+    std::lock_guard lock(mutex_);
+    return released_ + written_before(pending_, before_ns);
+  }
   const std::string& topic() const override { return topic_; }
   /// Count of writers currently matched (discovery).
   int matched_publishers() const { return matched_.load(); }

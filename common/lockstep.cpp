@@ -124,17 +124,18 @@ std::vector<LoopReport> LockstepLoops::take_reports(std::int64_t t_ns) {
 
 namespace {
 
-bool arrived(const TickInput& in) { return !in.count || in.reader->arrived() >= *in.count; }
+bool arrived(const TickInput& in) { return !in.count || in.reader->arrived_before(in.written_before_ns) >= *in.count; }
 
 bool inputs_in(const std::vector<TickInput>& inputs) { return std::all_of(inputs.begin(), inputs.end(), arrived); }
 
 }  // namespace
 
 std::vector<TickInput> tick_inputs(const Node& node,
-                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of) {
+                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of,
+                                   std::int64_t written_before_ns) {
   std::vector<TickInput> inputs;
   for (auto* r : node.readers()) {
-    if (!is_clock_topic(r->topic())) inputs.push_back({r, count_of(r->topic())});
+    if (!is_clock_topic(r->topic())) inputs.push_back({r, count_of(r->topic()), written_before_ns});
   }
   return inputs;
 }
@@ -147,8 +148,9 @@ bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chron
   if (stop.load()) return false;
   if (!ok) {
     const auto& in = *std::find_if_not(inputs.begin(), inputs.end(), arrived);
-    throw LockstepError("lockstep: topic '" + in.reader->topic() + "': received " + std::to_string(in.reader->arrived()) +
-                        " of " + std::to_string(*in.count) + " samples published before this tick (lost?)");
+    throw LockstepError("lockstep: topic '" + in.reader->topic() + "': received " +
+                        std::to_string(in.reader->arrived_before(in.written_before_ns)) + " of " +
+                        std::to_string(*in.count) + " samples published before this tick (lost?)");
   }
   for (const auto& in : inputs) in.reader->release(in.count);
   return true;
@@ -276,7 +278,7 @@ std::vector<TickInput> LockstepFollower::inputs_of(const msg::Clock& tick) const
     if (c == counts.end()) return std::nullopt;
     const auto off = join_offsets_.find(topic);
     return off == join_offsets_.end() ? c->published() : c->published() - std::min(c->published(), off->second);
-  });
+  }, static_cast<std::int64_t>(tick.written_before_ns()));
 }
 
 void LockstepFollower::join(const msg::Clock& tick) {
@@ -536,6 +538,7 @@ void LockstepMaster::spin() {
     fill_own_counts(clock.counts(), node_, 32);
     for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
     if (joiners) fill_join(clock, admitted, own_before);
+    clock.written_before_ns(static_cast<std::uint64_t>(source_clock_ns()));  // a resend keeps it
     if (!clock_pub_->publish(clock)) {  // seq = k - 1
       throw LockstepError("lockstep: could not publish the tick " + std::to_string(k) + " (writer history full?)");
     }

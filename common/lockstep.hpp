@@ -59,12 +59,14 @@ class LockstepLoops {
 struct TickInput {
   GatedReader* reader;
   std::optional<std::uint64_t> count;
+  std::int64_t written_before_ns = 0;  // Clock.written_before_ns: the counted samples are those written before it
 };
 /// The inputs of a tick for every reader of node but the clock's own, with the count
 /// count_of(topic) gives its topic. A vector rather than a map by topic: every follower builds
 /// one per tick, and composed in one process the maps took about a tenth of the tick.
 std::vector<TickInput> tick_inputs(const Node& node,
-                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of);
+                                   const std::function<std::optional<std::uint64_t>(const std::string&)>& count_of,
+                                   std::int64_t written_before_ns = 0);
 
 /// Waits until every reader in inputs has received its count, then releases those samples.
 /// Throws LockstepError naming the topic when a count is not reached within timeout; returns

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 namespace swiftlet {
 
@@ -18,6 +19,18 @@ template <class Pending>
 void order_for_release(Pending& pending, std::size_t n) {
   if (pending.size() <= n || n == 0) return;  // all of them, or none: arrival order stays
   std::stable_sort(pending.begin(), pending.end(), [](const auto& a, const auto& b) { return a.source_ns < b.source_ns; });
+}
+
+/// How many of `pending` were written before `before_ns` (the writers' clock, as `source_ns`);
+/// every one when before_ns is 0. A follower waits until the samples a tick counts are in by this
+/// rather than by how many arrived: a counted sample of one writer can still be on its way (a
+/// writer that has just matched the reader resends its history) while the other writer's sample
+/// of this very tick is in, and counting arrivals would then release the wrong one.
+template <class Pending>
+std::size_t written_before(const Pending& pending, std::int64_t before_ns) {
+  if (before_ns == 0) return pending.size();
+  return static_cast<std::size_t>(
+      std::count_if(pending.begin(), pending.end(), [&](const auto& s) { return s.source_ns < before_ns; }));
 }
 
 }  // namespace swiftlet

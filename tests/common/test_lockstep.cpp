@@ -145,6 +145,21 @@ TEST(LockstepRelease, ReleasesWhatWasPublishedFirstWhenANewerSampleOvertook) {
   EXPECT_EQ(order(pending, 3), "a0b0a1");
 }
 
+// The failover flake of 2026-12-23: the restarted guidance's sample of the tick before (counted)
+// was still on its way, its writer resending history to a reader it had just matched, when the
+// standby's sample of this tick (not counted) came in. Two arrived for a count of two, but only
+// one of them was written before the tick was sent.
+TEST(LockstepRelease, CountsOnlySamplesWrittenBeforeTheTick) {
+  const std::int64_t tick_sent_ns = 250;
+  std::deque<Arrived> pending{{'b', 0, 200}, {'b', 1, 300}};
+  EXPECT_EQ(swiftlet::written_before(pending, tick_sent_ns), 1u);
+  pending.push_back({'a', 0, 100});  // the late one
+  EXPECT_EQ(swiftlet::written_before(pending, tick_sent_ns), 2u);
+  swiftlet::order_for_release(pending, 2);
+  EXPECT_EQ(order(pending, 2), "a0b0");
+  EXPECT_EQ(swiftlet::written_before(pending, 0), 3u);  // no bound: every arrived sample
+}
+
 TEST(LockstepRelease, KeepsArrivalOrderWhenEverySampleOrNoneGoes) {
   std::deque<Arrived> pending{{'b', 0, 200}, {'a', 0, 100}};
   swiftlet::order_for_release(pending, 2);
