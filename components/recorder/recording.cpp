@@ -81,12 +81,13 @@ void Recording::append(const std::vector<RawSample>& samples) {
   exec("BEGIN");
   {
     Statement s(db_, "INSERT INTO samples(topic, seq, stamp_ns, recv_ns, data, source_ns) VALUES(?, ?, ?, ?, ?, ?)", path_);
+    // SQLITE_STATIC: the sample outlives its step, so SQLite need not copy the topic and data.
     for (const auto& r : samples) {
-      sqlite3_bind_text(s.stmt, 1, r.topic.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s.stmt, 1, r.topic.c_str(), static_cast<int>(r.topic.size()), SQLITE_STATIC);
       sqlite3_bind_int64(s.stmt, 2, static_cast<sqlite3_int64>(r.seq));
       sqlite3_bind_int64(s.stmt, 3, r.stamp_ns);
       sqlite3_bind_int64(s.stmt, 4, r.recv_ns);
-      sqlite3_bind_blob(s.stmt, 5, r.data.data(), static_cast<int>(r.data.size()), SQLITE_TRANSIENT);
+      sqlite3_bind_blob(s.stmt, 5, r.data.data(), static_cast<int>(r.data.size()), SQLITE_STATIC);
       sqlite3_bind_int64(s.stmt, 6, r.source_ns);
       if (sqlite3_step(s.stmt) != SQLITE_DONE) {
         const std::string err = sqlite3_errmsg(db_);
