@@ -13,6 +13,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -112,7 +113,7 @@ struct LaunchRun {
   std::unique_ptr<ChildProcess> launcher;
 };
 
-LaunchRun start_rectangle(int domain, const std::string& tag) {
+LaunchRun start_rectangle(int domain, const std::string& tag, const std::map<std::string, std::string>& env = {}) {
   LaunchRun r;
   r.out = (fs::path(::testing::TempDir()) / ("swiftlet_launch_" + tag)).string();
   fs::remove_all(r.out);
@@ -121,7 +122,7 @@ LaunchRun start_rectangle(int domain, const std::string& tag) {
       std::vector<std::string>{std::string(SWIFTLET_BIN_DIR) + "/swiftlet", "launch",
                                std::string(SWIFTLET_SOURCE_DIR) + "/deploy/scenarios/rectangle.yaml", "--realtime",
                                "--quiet", "--domain", std::to_string(domain), "--out", r.out},
-      std::map<std::string, std::string>{}, r.out + ".log");
+      env, r.out + ".log");
   // Flying: all six processes up and the plant logging for a while.
   const pid_t self = r.launcher->pid();
   EXPECT_TRUE(wait_for([&] { return processes_on_domain(domain, self).size() >= 6; }, 30s));
@@ -157,7 +158,10 @@ std::set<std::string> sockets_of(pid_t pid) {
 }
 
 TEST(Launch, CrashingComponentEndsTheRunAndIsNamed) {
-  LaunchRun r = start_rectangle(55, "crash");
+  // Under AddressSanitizer (./swiftlet sanitize address) a SIGSEGV would be its report and exit
+  // code 1; the crash this is about is the signal.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  LaunchRun r = start_rectangle(55, "crash", {{"ASAN_OPTIONS", std::string(asan ? asan : "") + ":handle_segv=0"}});
   const pid_t guidance = find_component(55, "swiftlet_guidance");
   ASSERT_GT(guidance, 0);
   // A component holds its own sockets only, none of the launcher's DDS sockets.

@@ -24,9 +24,11 @@ struct RunSupervisor::Child {
   bool running() const { return proc || hosted; }
   std::optional<ExitStatus> poll() { return proc ? proc->poll() : hosted->poll(); }
   ExitStatus terminate(std::chrono::milliseconds grace) { return proc ? proc->terminate(grace) : hosted->terminate(grace); }
-  /// After the process ended: a killed or crashed one left its data-sharing segments behind.
-  void remove_segments(const ExitStatus& st) const {
-    if (st.exited || participant_id < 0 || !proc) return;  // hosted ones end by returning
+  /// After the process ended: a killed or crashed one left its data-sharing segments behind, and
+  /// so did one that ended without its destructors (an AddressSanitizer report is an _exit(1)).
+  /// A process that closed its participant left none, and there is nothing to remove.
+  void remove_segments() const {
+    if (participant_id < 0 || !proc) return;  // hosted ones end by returning
     remove_data_sharing_segments(proc->pid(), participant_id);
   }
   void reset() {
@@ -134,7 +136,7 @@ void RunSupervisor::watch() {
         const ComponentSpec& spec = ch->component->spec;
         const std::string log = "logs/" + spec.name + (ch->hosted ? ".log" : ".out");
         const std::string what = spec.name + " exited unexpectedly (" + st->describe() + "); see " + log;
-        ch->remove_segments(*st);
+        ch->remove_segments();
         ch->reset();
         if (spec.restart == "on-failure" && !plan_.lockstep && ch->restarts < 5) {
           ++ch->restarts;
@@ -160,9 +162,10 @@ void RunSupervisor::end_component(const PlannedComponent* c, bool kill) {
     ch->stopping = true;
     if (kill) {  // never hosted: the run plan refuses kill faults with --compose
       ch->proc->kill_now();
-      ch->remove_segments(*ch->proc->poll());
+      ch->remove_segments();
     } else {
-      ch->remove_segments(ch->terminate(std::chrono::milliseconds(1500)));
+      ch->terminate(std::chrono::milliseconds(1500));
+      ch->remove_segments();
     }
     ch->reset();
   }
@@ -339,7 +342,7 @@ void RunSupervisor::end_all() {
     if (!ch->running()) continue;
     const ExitStatus st = ch->terminate(std::chrono::milliseconds(3000));
     if (!(st.exited && st.code == 0)) events_.note("component-exit", ch->component->spec.name + " ended with " + st.describe());
-    ch->remove_segments(st);
+    ch->remove_segments();
     ch->reset();
   }
   if (discovery_server_) discovery_server_->terminate(std::chrono::milliseconds(3000));
