@@ -8,7 +8,8 @@ mode: realtime
 flightplan: flightplans/failover.yaml
 controller: bangbang
 end: duration
-timeout_s: 14
+# Time for someone to type a few `swiftlet ctl` commands; Ctrl-C ends it sooner.
+timeout_s: 60
 arena: {min: [-4, -4, -4], max: [10, 4, 0.5]}
 components:
   plant: {}

@@ -32,7 +32,13 @@ sleep 2
 refused "kill guidance: it is not running" kill guidance
 refused "stop guidance: it is not running" stop guidance
 "$cli" ctl restart pid --domain "$domain" --timeout 30 || fail "restart pid failed"
-wait $launch || fail "the launch failed"
+# The scenario flies 60 s, room for every step above under load (2026-12-23, under ASan, they
+# took longer than the 14 s it flew then, and the last ctl found no launcher); Ctrl-C ends it.
+kill -0 $launch 2> /dev/null || fail "the launch ended before the steps above were done"
+kill -INT $launch
+wait $launch; rc=$?
+[ $rc -eq 1 ] || fail "the launch exited $rc after Ctrl-C, expected 1"
+grep -q '"outcome": "interrupted"' "$out/run/metrics.json" || fail "the run did not end interrupted"
 grep -q '"from": "guidance"' "$out/run/metrics.json" && grep -q '"to": "pid"' "$out/run/metrics.json" ||
   fail "no guidance -> pid handover in metrics.json"
 echo "ctl test: swap, refusals and restart done; handovers: $(grep -c '"gap_ms"' "$out/run/metrics.json")"
