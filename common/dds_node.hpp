@@ -91,8 +91,8 @@ class GatedReader {
  public:
   virtual ~GatedReader() = default;
   virtual const std::string& topic() const = 0;
-  virtual std::uint64_t arrived() const = 0;
-  /// Of those, the ones written before `before_ns` (CLOCK_REALTIME ns; 0: all of them).
+  /// Samples that arrived so far (visible or held back) written before `before_ns` (the
+  /// writers' CLOCK_REALTIME ns; 0: every one that arrived).
   virtual std::uint64_t arrived_before(std::int64_t before_ns) const = 0;
   /// Writers currently matched (discovery).
   virtual int matched_writers() const = 0;
@@ -335,8 +335,6 @@ class Subscriber final : public eprosima::fastdds::dds::DataReaderListener, publ
 
   /// Samples made visible so far.
   std::uint64_t received() const { return received_.load(); }
-  /// Samples that arrived so far (visible or held back by the lockstep gate).
-  std::uint64_t arrived() const override { return arrived_.load(); }
   std::uint64_t arrived_before(std::int64_t before_ns) const override {
     if (!gated_ || before_ns == 0) return arrived_.load();
     std::lock_guard lock(mutex_);

@@ -251,13 +251,15 @@ std::string Launcher::wait_for_health(const LauncherTopics& topics) {
       std::lock_guard lock(mutex_);
       if (!outcome_.empty()) return "the run ended while starting";
     }
-    peers = topics.peers_seen(started);
     // Unsecured, being heard from is enough: discovery repeats until every pair has matched.
     // Secured, Fast DDS 2.9 does not repeat a lost handshake (docs/security.md): a lost pair
     // stays lost until one side is a new participant.
-    const bool ready = secured ? components_to_restart(started, peers).empty()
-                               : std::all_of(started.begin(), started.end(), [&](const auto& c) { return peers[c].has_value(); });
-    if (ready) return {};
+    if (!secured) {
+      if (std::all_of(started.begin(), started.end(), [&](const auto& c) { return topics.has_health(c); })) return {};
+    } else {
+      peers = topics.peers_seen(started);
+      if (components_to_restart(started, peers).empty()) return {};
+    }
     // A restarted participant's own handshakes can be lost again (seen on the 2-core VM under
     // load, 2026-12-23): up to kSecuredRestarts rounds, kSecuredRestartAfter apart.
     if (secured && restarts < kSecuredRestarts && Clock::now() - last_start >= kSecuredRestartAfter) {
