@@ -404,14 +404,21 @@ def repeated(base):
     return runs, [steady_rtf(p) for p in sorted(runs)]
 
 
+board, board_rtfs = repeated("ls_board")
+dds, dds_rtfs = repeated("ls_dds")
 composed, composed_rtfs = repeated("ls_compose")
 inproc, inproc_rtfs = repeated("ls_inproc")
-LOCKSTEP = [("ls", "processes")]
+REPEATED = {"ls_board": board_rtfs, "ls_dds": dds_rtfs, "ls_compose": composed_rtfs, "ls_inproc": inproc_rtfs}
+LOCKSTEP = []
+if board:
+    LOCKSTEP.append((board[len(board) // 2], "processes, the clock by the tick board"))
+if dds:
+    LOCKSTEP.append((dds[len(dds) // 2], "processes, the clock by DDS (before the board)"))
 if composed:
     LOCKSTEP.append((composed[len(composed) // 2], "composed in one process (--compose)"))
 if inproc:
     LOCKSTEP.append((inproc[len(inproc) // 2], "in one thread without DDS (--inproc)"))
-AIM = {"ls_inproc": 200, "ls_compose": 20}  # x real time; as processes the aim is 5x
+AIM = {"ls_inproc": 200, "ls_compose": 20, "ls_board": 5, "ls_dds": 5}  # x real time
 res["lockstep"] = {}
 for prefix, deployment in LOCKSTEP:
     if not os.path.exists(os.path.join(work, f"{prefix}.rc")):
@@ -422,7 +429,7 @@ for prefix, deployment in LOCKSTEP:
     st_sim, st_wall = m.get("stepping_sim_s"), m.get("stepping_wall_s")
     steady = st_sim / st_wall if st_sim and st_wall else None
     truth = probe.get("truth", {})
-    aim = next((a for base, a in AIM.items() if prefix.startswith(base)), 5)
+    aim = next(a for base, a in AIM.items() if prefix.startswith(base))
     res["lockstep"][prefix] = {"scenario": ls_scenario, "deployment": deployment, "launcher_rc": rc,
                                "outcome": m.get("outcome"), "sim_time_s": sim_t, "wall_time_s": wall_t, "rtf": rtf,
                                "stepping_sim_s": st_sim, "stepping_wall_s": st_wall, "steady_rtf": steady,
@@ -439,17 +446,22 @@ for prefix, deployment in LOCKSTEP:
     if steady:
         P(f"| steady state: stepping_sim_s / stepping_wall_s (metrics.json: the launcher's first step to its last) | "
           f"{fmt(st_sim, 2)} s / {fmt(st_wall, 2)} s | 1.0; aim {aim}x | {fmt(steady, 2)}x; {fmt(steady / aim, 2)} of aim |")
-    for base, rtfs in (("ls_compose", composed_rtfs), ("ls_inproc", inproc_rtfs)):
+    for base, rtfs in REPEATED.items():
         if prefix.startswith(base) and len(rtfs) > 1:
             P(f"| steady state of each run, in order (this table: the median) | "
               f"{', '.join(fmt(r, 2) + 'x' for r in rtfs)} | | |")
             res["lockstep"][prefix]["steady_rtf_of_each_run"] = rtfs
+    if prefix.startswith("ls_board") and dds and steady and steady_rtf(dds[len(dds) // 2]):
+        before = steady_rtf(dds[len(dds) // 2])
+        P(f"| against the clock by DDS in this run (median steady, next table) | {fmt(steady, 2)}x / {fmt(before, 2)}x "
+          f"| the DDS clock | {fmt(steady / before, 2)}x faster |")
+        res["lockstep"][prefix]["ratio_to_dds_clock"] = steady / before
     if truth.get("count") and steady:
         P(f"| sim/truth samples recorded | {truth['count']} over "
           f"{fmt((truth['last_stamp_ns'] - truth['first_stamp_ns']) * 1e-9, 2)} s sim | | "
           f"{fmt(st_wall / (st_sim * 512) * 1e6)} us wall per 1/512 s of sim (steady) |")
     best = steady or rtf
-    if best:
+    if best and not prefix.startswith("ls_dds"):  # the DDS clock is the before, not an aim
         aims.append((f"lockstep >= {aim}x real time ({deployment})", f"{fmt(best, 2)}x (steady)", best >= aim))
     P("")
     P(f"Processes during the lockstep run, {deployment}:")

@@ -16,6 +16,7 @@ add_library(swiftlet_common STATIC
   process.cpp
   shm_segments.cpp
   signals.cpp
+  tick_board.cpp
   topic_access.cpp)
 target_link_libraries(swiftlet_common
   PUBLIC swiftlet_params swiftlet_msgs swiftlet_root_include spdlog::spdlog CLI11::CLI11 Eigen3::Eigen Threads::Threads

@@ -1,5 +1,7 @@
 #include "common/component.hpp"
 
+#include "common/tick_board.hpp"
+
 #include <sched.h>
 #include <unistd.h>
 
@@ -81,6 +83,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::Range(0.0, 1e6));
   app.add_option("--lockstep-timeout", o.lockstep_timeout_s, "lockstep: wall time to wait for a sample, s")
       ->check(CLI::Range(0.01, 3600.0));
+  app.add_option("--lockstep-board", o.lockstep_board,
+                 "lockstep: the run's shared-memory tick board in /dev/shm, made by the launcher (default: "
+                 "sim/clock and sim/step_done by DDS)");
   app.add_option("--rt-priority", o.rt_priority,
                  "run every thread under SCHED_FIFO at this priority, 1-99 (0: the default scheduler)")
       ->check(CLI::Range(0, 99));
@@ -109,6 +114,7 @@ void apply_scheduling(const CommonOptions& opts, spdlog::logger& log) {
 std::unique_ptr<Executor> make_executor(const CommonOptions& o, Node& node) {
   LockstepOptions lo;
   lo.timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(o.lockstep_timeout_s * 1e9));
+  if (!o.lockstep_board.empty() && (o.lockstep || o.lockstep_master >= 0)) lo.board = TickBoard::open(o.lockstep_board);
   if (o.lockstep_master >= 0) {
     return std::make_unique<LockstepMaster>(node, o.lockstep_master, static_cast<std::int64_t>(o.lockstep_end_s * 1e9), lo);
   }

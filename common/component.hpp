@@ -75,6 +75,7 @@ struct CommonOptions {
   int lockstep_master = -1;            // --lockstep-master N: be the clock master for N followers
   double lockstep_end_s = 0.0;         // master: stop after this sim time, s (0: never)
   double lockstep_timeout_s = 10.0;    // wall time to wait for a sample or an acknowledgement, s
+  std::string lockstep_board;          // --lockstep-board: the run's tick board in /dev/shm (empty: by DDS)
   int rt_priority = 0;                 // --rt-priority: SCHED_FIFO priority of every thread (0: off)
   std::string cpus;                    // --cpus: CPUs every thread may run on, "1" or "0,2-3" (empty: any)
   std::string keystore;                // --keystore: DDS-Security keystore (empty: unsecured)

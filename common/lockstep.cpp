@@ -1,5 +1,7 @@
 #include "common/lockstep.hpp"
 
+#include "common/tick_board.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <exception>
@@ -156,7 +158,17 @@ bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chron
   return true;
 }
 
+void LockstepExecutor::stop() {
+  stop_.store(true);
+  node_.notify_arrival();
+  if (options_.board) options_.board->wake_all();
+}
+
 LockstepFollower::LockstepFollower(Node& node, LockstepOptions options) : LockstepExecutor(node, options) {
+  if (options.board) {
+    board_slot_ = options.board->claim(node.name().substr(0, 31));
+    return;
+  }
   clock_sub_ = node.subscriber(topics::kClock, 1024);
   done_pub_ = node.publisher(topics::kStepDone);
   clock_sub_->on_sample([this](const msg::Clock&) {
@@ -187,7 +199,9 @@ LockstepFollower::~LockstepFollower() {
 }
 
 void LockstepFollower::end_after_tick(const std::string& participant, std::function<void()> end) {
-  if (!done_sub_) throw LockstepError("lockstep: ending '" + participant + "' needs a follower that observes acks");
+  if (!options_.observe_acks) {
+    throw LockstepError("lockstep: ending '" + participant + "' needs a follower that observes acks");
+  }
   ending_.emplace_back(participant, std::move(end));
 }
 
@@ -201,8 +215,26 @@ void LockstepFollower::say_hello() {
   fill(hello.counts(), own_counts(node_), 16);
   fill(hello.matched(), matched_counts(node_), 32);
   fill(hello.readers_matched(), readers_matched(node_), 16);
-  hello.clock_matched(clock_sub_->matched_writers() > 0);
-  done_pub_->publish(hello);
+  hello.clock_matched(options_.board || clock_sub_->matched_writers() > 0);
+  send_done(hello);
+}
+
+bool LockstepFollower::send_done(msg::StepDone& done) {
+  if (!options_.board) return done_pub_->publish(done);
+  options_.board->post_done(board_slot_, done);
+  return true;
+}
+
+void LockstepFollower::take_ticks() {
+  if (!options_.board) {
+    taken_ += clock_sub_->drain([&](msg::Clock&& c) { pending_ticks_.push_back(std::move(c)); });
+    return;
+  }
+  msg::Clock c;
+  if (options_.board->take_clock(board_clock_version_, c)) {
+    pending_ticks_.push_back(std::move(c));
+    ++taken_;
+  }
 }
 
 void LockstepFollower::spin() {
@@ -221,11 +253,22 @@ void LockstepFollower::spin() {
       say_hello();
       next_hello = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
     }
+    const auto wait = std::chrono::milliseconds(admitted_ ? 200 : 20);
+    if (options_.board) {
+      // Read before taking: a tick posted after the take changes it, and the wait returns at once.
+      const std::uint32_t seen = options_.board->clocks();
+      {
+        std::lock_guard lock(step_mutex_);
+        pump(false);
+      }
+      if (!stop_.load()) options_.board->wait_clock(seen, wait);
+      continue;
+    }
     // Woken by the listener only when it leaves a tick here; a tick that came while this thread
     // was stepping is seen by the count.
     node_.wait_for_arrival(
         [&] { return stop_.load() || left_to_spin_.load() || clock_sub_->received() > taken_.load(); },
-        std::chrono::milliseconds(admitted_ ? 200 : 20), this);
+        wait, this);
     std::lock_guard lock(step_mutex_);
     if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
     pump(false);
@@ -237,7 +280,7 @@ void LockstepFollower::pump(bool on_listener) {
     finish(*unfinished_);
     unfinished_.reset();
   }
-  taken_ += clock_sub_->drain([&](msg::Clock&& c) { pending_ticks_.push_back(std::move(c)); });
+  take_ticks();
   while (!unfinished_ && !pending_ticks_.empty() && !stop_.load()) {
     const msg::Clock& c = pending_ticks_.front();
     if (!admitted_) {
@@ -295,6 +338,18 @@ void LockstepFollower::join(const msg::Clock& tick) {
 }
 
 void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_t stamp_ns) {
+  if (options_.board) {
+    // Rare (a fault ending a participant): polled, as the board wakes only the master.
+    const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
+    while (!stop_.load() && options_.board->acked_stamp(participant.substr(0, 31)) < stamp_ns) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        throw LockstepError("lockstep: '" + participant + "' did not acknowledge the tick at " +
+                            std::to_string(stamp_ns) + " ns, so it cannot be ended after it");
+      }
+      options_.board->wait_acks(options_.board->acks(), std::chrono::milliseconds(1));
+    }
+    return;
+  }
   const bool acked = node_.wait_for_arrival(
       [&] {
         std::lock_guard lock(acks_mutex_);
@@ -332,7 +387,7 @@ void LockstepFollower::finish(const msg::Clock& tick) {
   joining_.clear();
   fill_own_counts(done.counts(), node_, 16);
   done.request_stop(stop_requested_);
-  if (!done_pub_->publish(done)) {
+  if (!send_done(done)) {
     throw LockstepError("lockstep: " + node_.name() + " could not publish its StepDone for the tick at " +
                         std::to_string(tick.stamp_ns()) + " ns (writer history full?)");
   }
@@ -341,16 +396,43 @@ void LockstepFollower::finish(const msg::Clock& tick) {
 LockstepMaster::LockstepMaster(Node& node, int followers, std::int64_t end_ns, LockstepOptions options)
     : LockstepExecutor(node, options), followers_(followers), end_ns_(end_ns) {
   if (followers < 0) throw std::invalid_argument("lockstep: follower count must be >= 0");
+  if (options.board) return;
   clock_pub_ = node.publisher(topics::kClock);
   done_sub_ = node.subscriber(topics::kStepDone, 1024);
 }
 
 LockstepMaster::~LockstepMaster() = default;
 
+void LockstepMaster::take_done(const std::function<void(const msg::StepDone&)>& fn) {
+  if (options_.board) {
+    options_.board->take_done(fn);
+  } else {
+    done_sub_->drain(fn);
+  }
+}
+
 void LockstepMaster::drain_hellos() {
-  done_sub_->drain([&](const msg::StepDone& d) {
+  take_done([&](const msg::StepDone& d) {
     if (d.stamp_ns() == 0) keep_hello(d);
   });
+}
+
+bool LockstepMaster::wait_for_board_acks(const std::function<void(const msg::StepDone&)>& take,
+                                         const std::function<std::size_t()>& missing,
+                                         std::chrono::steady_clock::time_point deadline) {
+  TickBoard& board = *options_.board;
+  while (true) {
+    // Read before taking: an ack posted after the take changes it, and the wait returns at once.
+    const std::uint32_t seen = board.acks();
+    board.take_done(take);
+    const std::size_t m = missing();
+    if (m == 0) return true;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    // The last ack wakes this thread; one taken before its count was raised wakes it early.
+    board.expect_acks(seen + static_cast<std::uint32_t>(m));
+    if (board.acks() != seen) continue;
+    board.wait_acks(seen, std::chrono::milliseconds(100));
+  }
 }
 
 void LockstepMaster::keep_hello(const msg::StepDone& d) {
@@ -516,6 +598,30 @@ void LockstepMaster::fill_join(msg::Clock& clock, const std::vector<std::string>
   fill(clock.join_first_seq(), first_seq, 32);
 }
 
+bool LockstepMaster::wait_for_dds_acks(msg::Clock& clock, bool admitting,
+                                       const std::function<void(const msg::StepDone&)>& take,
+                                       const std::function<std::size_t()>& missing,
+                                       std::chrono::steady_clock::time_point deadline) {
+  auto resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+  while (!stop_.load()) {
+    const bool complete = node_.wait_for_arrival(
+        [&] {
+          done_sub_->drain(take);
+          return missing() == 0;
+        },
+        std::chrono::milliseconds(100), done_sub_.get());
+    if (complete) return true;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    // A joiner's clock reader may match a moment after its first tick was sent (the clock is
+    // volatile); followers ignore a tick they have answered.
+    if (admitting && std::chrono::steady_clock::now() > resend_at) {
+      clock_pub_->publish(clock);
+      resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    }
+  }
+  return true;
+}
+
 void LockstepMaster::spin() {
   // The tick is the fastest loop's period (the plant's rate), so every loop runs on time.
   const std::int64_t period_ns = loops_.min_period_ns();
@@ -534,12 +640,16 @@ void LockstepMaster::spin() {
 
     msg::Clock clock;
     clock.stamp_ns(static_cast<std::uint64_t>(t));
+    clock.seq(k - 1);
     fill(clock.counts(), totals_, 32);
     fill_own_counts(clock.counts(), node_, 32);
     for (const auto& name : admitted) clock.admitted().push_back(name.substr(0, 31));
     if (joiners) fill_join(clock, admitted, own_before);
     clock.written_before_ns(static_cast<std::uint64_t>(source_clock_ns()));  // a resend keeps it
-    if (!clock_pub_->publish(clock)) {  // seq = k - 1
+    if (options_.board) {
+      options_.board->expect_acks(options_.board->acks() + static_cast<std::uint32_t>(live_.size()));
+      options_.board->post_clock(clock);
+    } else if (!clock_pub_->publish(clock)) {
       throw LockstepError("lockstep: could not publish the tick " + std::to_string(k) + " (writer history full?)");
     }
     for (const auto& name : admitted) hellos_.erase(name);
@@ -547,46 +657,35 @@ void LockstepMaster::spin() {
     std::set<std::string> acked;
     std::vector<std::string> leaving;
     bool stop_requested = false;
-    auto resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    const auto take = [&](const msg::StepDone& d) {
+      if (d.stamp_ns() == 0) return keep_hello(d);
+      if (d.stamp_ns() != static_cast<std::uint64_t>(t)) return;
+      const std::string name = d.participant().to_string();
+      const auto live = live_.find(name);
+      if (live == live_.end()) return;
+      acked.insert(name);
+      for (const auto& c : d.counts()) set_count(live->second, c.topic().to_string(), c.published());
+      stop_requested = stop_requested || d.request_stop();
+      for (const auto& n : d.leaving()) leaving.push_back(n.to_string());
+      for (const auto& n : d.joining()) announced_.push_back(n.to_string());
+    };
+    const auto missing = [&]() -> std::size_t {
+      return stop_.load() || acked.size() >= live_.size() ? 0 : live_.size() - acked.size();
+    };
     // Longer than a follower waits for its inputs, so a missing sample is reported by the
     // follower that misses it (naming the topic) rather than as a silent follower here.
     const auto deadline = std::chrono::steady_clock::now() + options_.timeout * 3 / 2;
-    bool complete = false;
-    while (!stop_.load()) {
-      complete = node_.wait_for_arrival(
-          [&] {
-            done_sub_->drain([&](const msg::StepDone& d) {
-              if (d.stamp_ns() == 0) return keep_hello(d);
-              if (d.stamp_ns() != static_cast<std::uint64_t>(t)) return;
-              const std::string name = d.participant().to_string();
-              const auto live = live_.find(name);
-              if (live == live_.end()) return;
-              acked.insert(name);
-              for (const auto& c : d.counts()) set_count(live->second, c.topic().to_string(), c.published());
-              stop_requested = stop_requested || d.request_stop();
-              for (const auto& n : d.leaving()) leaving.push_back(n.to_string());
-              for (const auto& n : d.joining()) announced_.push_back(n.to_string());
-            });
-            return stop_.load() || acked.size() >= live_.size();
-          },
-          std::chrono::milliseconds(100), done_sub_.get());
-      if (complete || std::chrono::steady_clock::now() > deadline) break;
-      // A joiner's clock reader may match a moment after its first tick was sent (the clock is
-      // volatile); followers ignore a tick they have answered.
-      if (!admitted.empty() && std::chrono::steady_clock::now() > resend_at) {
-        clock_pub_->publish(clock);
-        resend_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-      }
-    }
+    const bool complete = options_.board ? wait_for_board_acks(take, missing, deadline)
+                                         : wait_for_dds_acks(clock, !admitted.empty(), take, missing, deadline);
     if (stop_.load()) return;
     if (!complete) {
-      std::string missing;
+      std::string silent;
       for (const auto& [name, c] : live_) {
-        if (!acked.count(name)) missing += (missing.empty() ? "" : ", ") + name;
+        if (!acked.count(name)) silent += (silent.empty() ? "" : ", ") + name;
       }
       throw LockstepError("lockstep: tick " + std::to_string(k) + ": " + std::to_string(acked.size()) + " of " +
                           std::to_string(live_.size()) + " followers answered" +
-                          (missing.empty() ? std::string() : "; silent: " + missing));
+                          (silent.empty() ? std::string() : "; silent: " + silent));
     }
     for (const auto& name : leaving) {
       live_.erase(name);  // its counts stay in the totals

@@ -6,6 +6,8 @@
 // component, runs the loops due at t, publishes, and answers StepDone with its own counts.
 // Components see the same samples in the same order every run: the run is deterministic.
 // Component code never sees it: the executor (common/executor.hpp) and the launcher do.
+// Clock and StepDone go by DDS (sim/clock, sim/step_done) or, between the processes of one host,
+// by a shared-memory tick board (common/tick_board.hpp): the same messages, fewer wake-ups.
 
 #include "common/dds_node.hpp"
 #include "common/executor.hpp"
@@ -30,10 +32,13 @@ class LockstepError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class TickBoard;
+
 struct LockstepOptions {
   std::chrono::nanoseconds timeout{std::chrono::seconds(10)};           // wall time to wait for a sample or ack
   std::chrono::nanoseconds discovery_timeout{std::chrono::seconds(30)};  // master: for the followers to appear
   bool observe_acks = false;  // follower: watch every participant's StepDone (needed by end_after_tick)
+  std::shared_ptr<TickBoard> board;  // Clock and StepDone by this board instead of DDS (none: DDS)
 };
 
 /// Shared by master and follower: loops scheduled in sim time.
@@ -78,10 +83,7 @@ bool release_inputs(Node& node, const std::vector<TickInput>& inputs, std::chron
 class LockstepExecutor : public Executor {
  public:
   void add_periodic(const std::string& name, double rate_hz, LoopFn fn) override { loops_.add(name, rate_hz, std::move(fn)); }
-  void stop() override {
-    stop_.store(true);
-    node_.notify_arrival();
-  }
+  void stop() override;
   bool stopped() const override { return stop_.load(); }
   std::int64_t now_ns() const override { return now_ns_.load(); }
   std::vector<LoopReport> take_loop_reports() override { return loops_.take_reports(now_ns_.load()); }
@@ -116,6 +118,10 @@ class LockstepFollower final : public LockstepExecutor {
 
  private:
   void say_hello();
+  /// Sends a hello or an acknowledgement by the board or DDS; false when DDS could not.
+  bool send_done(msg::StepDone& done);
+  /// Moves the ticks that came (by the board: the newest) to pending_ticks_.
+  void take_ticks();
   /// Takes the ticks that arrived and steps through them in order. On the DDS listener thread
   /// that delivered a tick (on_listener), it steps only while a tick's inputs have all arrived
   /// already and leaves the rest to spin(): no thread switch per tick where the inputs came
@@ -131,7 +137,9 @@ class LockstepFollower final : public LockstepExecutor {
 
   std::unique_ptr<Subscriber<msg::Clock>> clock_sub_;
   std::unique_ptr<Publisher<msg::StepDone>> done_pub_;
-  std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;  // observe_acks only
+  std::unique_ptr<Subscriber<msg::StepDone>> done_sub_;  // observe_acks by DDS only
+  int board_slot_ = -1;                  // by the board: this participant's slot
+  std::uint64_t board_clock_version_ = 0;  // by the board: the version of the tick taken last
   std::mutex acks_mutex_;
   std::map<std::string, std::uint64_t> acked_;  // participant -> newest tick stamp it acknowledged
   std::map<std::string, std::uint64_t> join_offsets_;  // topic -> samples published before this node joined (non-zero only)
@@ -172,6 +180,16 @@ class LockstepMaster final : public LockstepExecutor {
   std::vector<std::string> admit_joiners();
   void keep_hello(const msg::StepDone& d);
   void drain_hellos();
+  /// Calls fn with every StepDone that came, by the board or DDS.
+  void take_done(const std::function<void(const msg::StepDone&)>& fn);
+  /// Waits by the board for the acknowledgements of the tick just sent: take() keeps each, and
+  /// missing() says how many are still to come (0: all in, or stopped). False when deadline
+  /// passed first.
+  bool wait_for_board_acks(const std::function<void(const msg::StepDone&)>& take,
+                           const std::function<std::size_t()>& missing, std::chrono::steady_clock::time_point deadline);
+  /// The same by DDS; resends the tick every 100 ms while admitting (a joiner may match late).
+  bool wait_for_dds_acks(msg::Clock& clock, bool admitting, const std::function<void(const msg::StepDone&)>& take,
+                         const std::function<std::size_t()>& missing, std::chrono::steady_clock::time_point deadline);
   /// Per topic, the live writers (followers with their counts at their last ack, and the master
   /// with `own`).
   using Writers = std::map<std::string, std::vector<std::pair<std::string, std::uint64_t>>>;

@@ -1,8 +1,12 @@
 // Lockstep membership in one process: a participant announced mid-run is admitted at the next
 // tick, sees exactly the samples published from its first tick on, and leaves after the tick it
-// acknowledged; the others never miss a sample. Domain 24 (tests/README.md).
+// acknowledged; the others never miss a sample; by DDS (domain 24) and by the tick board (domain
+// 99; tests/README.md).
 #include "common/lockstep.hpp"
 #include "common/lockstep_release.hpp"
+#include "common/tick_board.hpp"
+
+#include <unistd.h>
 
 #include <deque>
 #include <string>
@@ -17,7 +21,6 @@ namespace {
 
 using namespace swiftlet;
 
-constexpr int kDomain = 24;
 constexpr std::int64_t kTickNs = 1'000'000;  // master loop at 1 kHz
 constexpr std::uint64_t kJoinAt = 20, kLeaveAt = 60, kEndAt = 100;  // ticks
 
@@ -33,10 +36,11 @@ struct Member {
   std::vector<std::uint64_t> first_tick;    // tick of its first loop run
   std::thread thread;
 
-  Member(const std::string& name, bool observe) {
-    node = std::make_unique<Node>(NodeOptions{name, kDomain, ""});
+  Member(const std::string& name, bool observe, int domain, std::shared_ptr<TickBoard> board) {
+    node = std::make_unique<Node>(NodeOptions{name, domain, ""});
     LockstepOptions o;
     o.observe_acks = observe;
+    o.board = std::move(board);
     o.timeout = std::chrono::seconds(20);
     exec = std::make_unique<LockstepFollower>(*node, o);
     node->set_gated(true);
@@ -60,10 +64,25 @@ struct Member {
   }
 };
 
-TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
-  Node master_node(NodeOptions{"plant", kDomain, ""});
+// The carrier of Clock and StepDone: DDS, or a tick board the test makes (a launcher's job).
+struct Carrier {
+  const char* name;
+  int domain;
+  bool board;
+};
+
+class Lockstep : public ::testing::TestWithParam<Carrier> {};
+
+TEST_P(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
+  const int domain = GetParam().domain;
+  const auto board =
+      GetParam().board ? TickBoard::create("swiftlet_test_board_" + std::to_string(getpid())) : nullptr;
+  // Every participant maps the board on its own, as a process would.
+  const auto open_board = [&] { return board ? TickBoard::open(board->name()) : nullptr; };
+  Node master_node(NodeOptions{"plant", domain, ""});
   LockstepOptions mo;
   mo.timeout = std::chrono::seconds(20);
+  mo.board = open_board();
   LockstepMaster master(master_node, 1, static_cast<std::int64_t>(kEndAt) * kTickNs, mo);
   master_node.set_gated(true);
   auto master_pub = master_node.publisher<msg::ImuSample>("test/master", "sensor");
@@ -73,7 +92,7 @@ TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
     master_pub->publish(s);
   });
 
-  Member a("a", true);
+  Member a("a", true, domain, open_board());
   std::unique_ptr<Member> b;
   auto b_reader = a.node->subscriber<msg::Health>("test/b", "health", 1024);
   std::vector<std::uint64_t> b_stamps_seen_by_a;
@@ -85,7 +104,7 @@ TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
       // As the launcher starts a process or a thread: the loop may run on a DDS listener thread,
       // which must not wait for a new participant's discovery.
       starter = std::thread([&] {
-        b = std::make_unique<Member>("b", false);
+        b = std::make_unique<Member>("b", false, domain, open_board());
         b->start();
       });
       a.exec->announce_join("b");
@@ -116,6 +135,10 @@ TEST(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
   EXPECT_EQ(b_stamps_seen_by_a.front(), (kJoinAt + 1) * kTickNs);
   EXPECT_EQ(b_stamps_seen_by_a.back(), kLeaveAt * kTickNs);
 }
+
+INSTANTIATE_TEST_SUITE_P(Carriers, Lockstep,
+                         ::testing::Values(Carrier{"dds", 24, false}, Carrier{"board", 99, true}),
+                         [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 

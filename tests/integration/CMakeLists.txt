@@ -133,6 +133,13 @@ add_test(NAME scenario.failover.determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
     ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-determinism 68 69)
 set_tests_properties(scenario.failover.determinism PROPERTIES LABELS scenario TIMEOUT 300)
+# The failover flight (a kill, a restart that joins mid-run, a hot standby) with the lockstep clock
+# by the tick board and by DDS: byte-identical, so the carrier changes nothing (domains 220-221).
+add_test(NAME scenario.failover.board_matches_dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:swiftlet_cli>
+    ${CMAKE_SOURCE_DIR}/deploy/scenarios/failover.yaml ${CMAKE_BINARY_DIR}/test-runs/failover-board-dds 220 221
+    --lockstep-sync=board --lockstep-sync=dds)
+set_tests_properties(scenario.failover.board_matches_dds PROPERTIES LABELS scenario TIMEOUT 300)
 
 # `swiftlet ctl` on a running real-time launch (domain 70).
 add_test(NAME scenario.ctl

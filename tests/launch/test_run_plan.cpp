@@ -47,20 +47,24 @@ TEST(RunPlan, LockstepCommandLines) {
             (Args{tools::sibling_executable("swiftlet_plant"), "--name", "plant", "--domain", "131", "--log-dir",
                   "/tmp/rooms-plan/logs"}));
   const std::string vehicle = "vehicle_file=" + deploy("vehicles/bebop.yaml");
+  // The launcher's tick board: its name has the domain and the launcher's pid (this test's).
+  const std::string board = "swiftlet_lockstep_d131_p" + std::to_string(getpid());
+  EXPECT_EQ(p.lockstep_board, board);
   // The plant is the clock master of six followers: the other five components and the launcher.
   EXPECT_EQ(options_of(plant), (Args{"--set", vehicle, "--set", "imu.seed=1", "--lockstep-master", "6",
-                                     "--lockstep-timeout", "10.000000"}));
+                                     "--lockstep-timeout", "10.000000", "--lockstep-board", board}));
   EXPECT_EQ(options_of(*p.find("mocap")), (Args{"--params", deploy("params/mocap.yaml"), "--set", "mocap.seed=1",
-                                                "--lockstep", "--lockstep-timeout", "10.000000"}));
+                                                "--lockstep", "--lockstep-timeout", "10.000000", "--lockstep-board",
+                                                board}));
   // The scenario's arena is guidance's geofence.
   EXPECT_EQ(options_of(*p.find("guidance")),
             (Args{"--params", deploy("params/guidance_indoor.yaml"), "--set", "geofence.min_m=[-6, -6, -4]", "--set",
                   "geofence.max_m=[6, 6, 0.5]", "--set", vehicle, "--set", "guidance.controller=bangbang",
-                  "--lockstep", "--lockstep-timeout", "10.000000"}));
+                  "--lockstep", "--lockstep-timeout", "10.000000", "--lockstep-board", board}));
   EXPECT_EQ(options_of(*p.find("recorder")),
             (Args{"--set", "file=/tmp/rooms-plan/recording.sqlite", "--set",
                   "health_of=launcher,plant,mocap,estimator,guidance,attitude,recorder", "--lockstep",
-                  "--lockstep-timeout", "10.000000"}));
+                  "--lockstep-timeout", "10.000000", "--lockstep-board", board}));
   for (const auto& c : p.components) {
     EXPECT_EQ(c.env, (std::map<std::string, std::string>{{"SWIFTLET_TRANSPORT", "shm"}})) << c.spec.name;
   }
@@ -119,6 +123,28 @@ TEST(RunPlan, KillFaultsWatchAcksAndRunOnUdp) {
   const RunPlan p = plan_of("failover");
   EXPECT_TRUE(p.observe_acks);
   for (const auto& c : p.components) EXPECT_EQ(c.env.at("SWIFTLET_TRANSPORT"), "udp") << c.spec.name;
+}
+
+// The tick board is the default as processes; composed, or asked for, the clock goes by DDS.
+TEST(RunPlan, TheLockstepClockGoesByTheBoardOrByDds) {
+  const auto has_board_option = [](const RunPlan& p) {
+    return std::any_of(p.components.begin(), p.components.end(), [](const PlannedComponent& c) {
+      return std::find(c.argv.begin(), c.argv.end(), "--lockstep-board") != c.argv.end();
+    });
+  };
+  LaunchOptions o;
+  o.lockstep_sync = "dds";
+  EXPECT_TRUE(plan_of("forward-sideways", o).lockstep_board.empty());
+  EXPECT_FALSE(has_board_option(plan_of("forward-sideways", o)));
+  o = {};
+  o.compose = true;
+  EXPECT_TRUE(plan_of("forward-sideways", o).lockstep_board.empty());
+  o.lockstep_sync = "board";
+  EXPECT_TRUE(has_board_option(plan_of("forward-sideways", o)));
+  o = {};
+  o.mode = "realtime";
+  EXPECT_TRUE(plan_of("forward-sideways", o).lockstep_board.empty());
+  EXPECT_FALSE(has_board_option(plan_of("forward-sideways", o)));
 }
 
 TEST(RunPlan, ComposedComponentsHaveNoEnvironment) {

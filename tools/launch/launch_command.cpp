@@ -37,6 +37,10 @@ void add_launch_command(CLI::App& app) {
                 "each stage preempts the ones upstream of it");
   cmd->add_option("--cpus", o->cpus, "CPU list (1, 0,2-3) for every component but the recorder; default: any")
       ->check(cpu_list_error);
+  cmd->add_option("--lockstep-sync", o->lockstep_sync,
+                  "how the lockstep clock reaches the participants: board (a shared-memory tick board in /dev/shm) "
+                  "or dds (the sim/clock and sim/step_done topics); default: board as processes, dds composed")
+      ->check(CLI::IsMember({"board", "dds"}));
   cmd->add_option("--lockstep-timeout", o->lockstep_timeout_s, "s of wall time a lockstep tick may take")
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--secure", o->secure,

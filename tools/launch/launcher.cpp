@@ -11,6 +11,7 @@
 #include "common/paths.hpp"
 #include "common/shm_segments.hpp"
 #include "common/signals.hpp"
+#include "common/tick_board.hpp"
 #include "common/time.hpp"
 #include "components/guidance/flightplan_msg.hpp"
 #include "tools/inproc/inproc_launch.hpp"
@@ -129,6 +130,7 @@ class Launcher {
   Executor* executor_ = nullptr;
   LockstepFollower* follower_ = nullptr;
   LauncherTopics* topics_ = nullptr;
+  std::shared_ptr<TickBoard> board_;  // lockstep by the board: made before the components start
 
   std::int64_t t_start_ns_ = -1;
   std::int64_t done_at_ns_ = -1;
@@ -286,6 +288,7 @@ void Launcher::fly(Node& node) {
     LockstepOptions lo;
     lo.timeout = std::chrono::nanoseconds(s_to_ns(lockstep_timeout_s_));
     lo.observe_acks = plan_.observe_acks;
+    lo.board = board_;
     auto f = std::make_unique<LockstepFollower>(node, lo);
     follower = f.get();
     executor = std::move(f);
@@ -354,19 +357,22 @@ RunSummary Launcher::summary() const {
 int Launcher::run() {
   prepare_run_directory(plan_);
   if (!quiet_) {
-    std::cerr << "launch: " << plan_.scenario.name << " (" << (plan_.lockstep ? "lockstep" : "real time")
+    std::cerr << "launch: " << plan_.scenario.name << " ("
+              << (!plan_.lockstep ? "real time" : plan_.lockstep_board.empty() ? "lockstep by DDS" : "lockstep by the tick board")
               << (plan_.compose ? ", composed in one process" : "")
               << (plan_.keystore.empty() ? "" : ", secured by " + plan_.keystore) << ", " << plan_.scenario.controller << ", seed "
               << plan_.scenario.seed << ") on DDS domain " << plan_.domain << " -> " << report::display_path(plan_.out_dir)
               << "\n";
   }
   ShutdownSignals signals([this](int) { end("interrupted", "SIGINT/SIGTERM to the launcher"); });
+  if (!plan_.lockstep_board.empty()) board_ = TickBoard::create(plan_.lockstep_board);
   {
     Node node(NodeOptions{kLauncherParticipant, plan_.domain, "", 0, /*data_sharing=*/!plan_.compose,
                           Credentials{plan_.keystore, plan_.keystore.empty() ? "" : kLauncherParticipant}});
     fly(node);
   }
   supervisor_.end_all();
+  board_.reset();  // removes it from /dev/shm
   if (const std::string log = supervisor_.failed_log(); !log.empty()) print_log_tail(plan_, log);
   return finish_run_directory(plan_, summary(), quiet_, report_);
 }

@@ -24,6 +24,7 @@ struct LaunchOptions {
   bool rt_chain = false;                 // rt_priority for plant and mocap, one more per stage downstream
   std::string cpus;                      // CPU list for every component but the recorder (empty: any)
   bool compose = false;                  // components on threads of the launcher, not processes
+  std::string lockstep_sync;             // board or dds: how the lockstep tick goes (empty: board for processes, dds composed)
   bool inproc = false;                   // the components' libraries in one thread, no DDS (tools/inproc/)
   bool report = true;                    // false: metrics.json only, no plots or report.html
   std::string secure;                    // DDS-Security keystore (overrides the scenario's secure:); empty: the scenario's

@@ -5,6 +5,7 @@
 #include "common/domain_ports.hpp"
 #include "common/params.hpp"
 #include "common/paths.hpp"
+#include "common/tick_board.hpp"
 #include "components/guidance/flightplan_file.hpp"
 #include "tools/launch/flightplan_limits.hpp"
 #include "tools/self_path.hpp"
@@ -279,6 +280,7 @@ PlannedComponent plan_component(const ComponentSpec& c, const RunPlan& plan, con
       a.push_back("--lockstep");
     }
     a.insert(a.end(), {"--lockstep-timeout", std::to_string(o.lockstep_timeout_s)});
+    if (!plan.lockstep_board.empty()) a.insert(a.end(), {"--lockstep-board", plan.lockstep_board});
   }
   // No shared memory across hosts: shared-memory locators of a peer in another namespace would
   // still be reachable through /dev/shm and bypass the link.
@@ -402,6 +404,9 @@ RunPlan make_run_plan(Scenario s, const LaunchOptions& o, int domain, const std:
     return f.kind == "kill" || f.kind == "stop" || f.kind == "restart" || f.kind == "swap";
   });
   plan.domain = domain;
+  // Composed, DDS hands a tick to every follower on the master's own thread: no wake-up to save.
+  const std::string sync = o.lockstep_sync.empty() ? (plan.compose ? "dds" : "board") : o.lockstep_sync;
+  if (plan.lockstep && !plan.inproc && sync == "board") plan.lockstep_board = TickBoard::name_for(domain, static_cast<int>(getpid()));
   plan.out_dir = fs::absolute(out_dir).lexically_normal().string();
   plan.logs_dir = plan.out_dir + "/logs";
   plan_security(plan, o);

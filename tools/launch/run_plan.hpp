@@ -51,6 +51,7 @@ struct RunPlan {
   bool compose = false;         // components on threads of the launcher
   bool inproc = false;          // the components' libraries in one thread without DDS (tools/inproc/)
   bool observe_acks = false;    // lockstep: a fault ends a component after its ack, so acks are watched
+  std::string lockstep_board;   // lockstep: the run's shared-memory tick board (common/tick_board.hpp); empty: by DDS
   int domain = 0;
   std::string out_dir;          // absolute
   std::string logs_dir;         // out_dir/logs
