@@ -71,6 +71,8 @@ struct Carrier {
   bool board;
 };
 
+void PrintTo(const Carrier& c, std::ostream* os) { *os << c.name; }
+
 class Lockstep : public ::testing::TestWithParam<Carrier> {};
 
 TEST_P(Lockstep, ParticipantJoinsAndLeavesAtTickBoundaries) {
