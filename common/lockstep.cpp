@@ -337,26 +337,26 @@ void LockstepFollower::join(const msg::Clock& tick) {
   }
 }
 
+bool LockstepFollower::acked_by(const std::string& participant, std::uint64_t stamp_ns) {
+  if (options_.board) return options_.board->acked_stamp(participant.substr(0, 31)) >= stamp_ns;
+  std::lock_guard lock(acks_mutex_);
+  const auto it = acked_.find(participant);
+  return it != acked_.end() && it->second >= stamp_ns;
+}
+
 void LockstepFollower::wait_for_ack(const std::string& participant, std::uint64_t stamp_ns) {
+  const auto done = [&] { return stop_.load() || acked_by(participant, stamp_ns); };
+  bool acked = done();
   if (options_.board) {
     // Rare (a fault ending a participant): polled, as the board wakes only the master.
     const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
-    while (!stop_.load() && options_.board->acked_stamp(participant.substr(0, 31)) < stamp_ns) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        throw LockstepError("lockstep: '" + participant + "' did not acknowledge the tick at " +
-                            std::to_string(stamp_ns) + " ns, so it cannot be ended after it");
-      }
+    while (!acked && std::chrono::steady_clock::now() <= deadline) {
       options_.board->wait_acks(options_.board->acks(), std::chrono::milliseconds(1));
+      acked = done();
     }
-    return;
+  } else if (!acked) {
+    acked = node_.wait_for_arrival(done, options_.timeout, done_sub_.get());
   }
-  const bool acked = node_.wait_for_arrival(
-      [&] {
-        std::lock_guard lock(acks_mutex_);
-        const auto it = acked_.find(participant);
-        return stop_.load() || (it != acked_.end() && it->second >= stamp_ns);
-      },
-      options_.timeout, done_sub_.get());
   if (!acked && !stop_.load()) {
     throw LockstepError("lockstep: '" + participant + "' did not acknowledge the tick at " + std::to_string(stamp_ns) +
                         " ns, so it cannot be ended after it");

@@ -133,6 +133,8 @@ class LockstepFollower final : public LockstepExecutor {
   bool run(const msg::Clock& tick, const std::vector<TickInput>& inputs);
   /// Ends the participants due to leave and acknowledges the tick.
   void finish(const msg::Clock& tick);
+  /// Whether participant has acknowledged the tick at stamp_ns (by the board, or as observed by DDS).
+  bool acked_by(const std::string& participant, std::uint64_t stamp_ns);
   void wait_for_ack(const std::string& participant, std::uint64_t stamp_ns);
 
   std::unique_ptr<Subscriber<msg::Clock>> clock_sub_;
