@@ -142,6 +142,17 @@ std::string segment_path(const std::string& name) { return "/" + name; }
 
 std::string errno_text() { return std::strerror(errno); }
 
+TickBoardError board_error(const std::string& name, const std::string& what) {
+  return TickBoardError("lockstep board /dev/shm/" + name + ": " + what);
+}
+
+// Maps the segment open as fd (and closes fd); nullptr when it cannot.
+TickBoardLayout* map_board(int fd) {
+  void* p = mmap(nullptr, sizeof(TickBoardLayout), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+  close(fd);
+  return p == MAP_FAILED ? nullptr : static_cast<TickBoardLayout*>(p);
+}
+
 }  // namespace
 
 std::string TickBoard::name_for(int domain, int launcher_pid) {
@@ -149,24 +160,23 @@ std::string TickBoard::name_for(int domain, int launcher_pid) {
 }
 
 std::shared_ptr<TickBoard> TickBoard::create(const std::string& name) {
-  shm_unlink(segment_path(name).c_str());
-  const int fd = shm_open(segment_path(name).c_str(), O_CREAT | O_EXCL | O_RDWR, 0600);
-  if (fd < 0) throw TickBoardError("lockstep board /dev/shm/" + name + ": cannot create it: " + errno_text());
+  const std::string path = segment_path(name);
+  shm_unlink(path.c_str());
+  const int fd = shm_open(path.c_str(), O_CREAT | O_EXCL | O_RDWR, 0600);
+  if (fd < 0) throw board_error(name, "cannot create it: " + errno_text());
   if (ftruncate(fd, sizeof(TickBoardLayout)) != 0) {
     const std::string why = errno_text();
     close(fd);
-    shm_unlink(segment_path(name).c_str());
-    throw TickBoardError("lockstep board /dev/shm/" + name + ": cannot size it to " +
-                         std::to_string(sizeof(TickBoardLayout)) + " bytes: " + why);
+    shm_unlink(path.c_str());
+    throw board_error(name, "cannot size it to " + std::to_string(sizeof(TickBoardLayout)) + " bytes: " + why);
   }
-  void* p = mmap(nullptr, sizeof(TickBoardLayout), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-  close(fd);
-  if (p == MAP_FAILED) {
-    shm_unlink(segment_path(name).c_str());
-    throw TickBoardError("lockstep board /dev/shm/" + name + ": cannot map it: " + errno_text());
+  TickBoardLayout* layout = map_board(fd);
+  if (!layout) {
+    const std::string why = errno_text();
+    shm_unlink(path.c_str());
+    throw board_error(name, "cannot map it: " + why);
   }
   // ftruncate filled it with zeros, which is every word's initial value; the magic comes last.
-  auto* layout = static_cast<TickBoardLayout*>(p);
   layout->magic.store(kMagic, std::memory_order_release);
   return std::shared_ptr<TickBoard>(new TickBoard(name, layout, true));
 }
@@ -174,22 +184,20 @@ std::shared_ptr<TickBoard> TickBoard::create(const std::string& name) {
 std::shared_ptr<TickBoard> TickBoard::open(const std::string& name) {
   const int fd = shm_open(segment_path(name).c_str(), O_RDWR, 0);
   if (fd < 0) {
-    throw TickBoardError("lockstep board /dev/shm/" + name + ": cannot open it: " + errno_text() +
-                         " (the launcher makes it for its run; --lockstep-board names it)");
+    throw board_error(name, "cannot open it: " + errno_text() +
+                                " (the launcher makes it for its run; --lockstep-board names it)");
   }
   struct stat st {};
   if (fstat(fd, &st) != 0 || static_cast<std::size_t>(st.st_size) != sizeof(TickBoardLayout)) {
     close(fd);
-    throw TickBoardError("lockstep board /dev/shm/" + name + ": is " + std::to_string(st.st_size) + " bytes, not " +
-                         std::to_string(sizeof(TickBoardLayout)) + ": not a board of this build");
+    throw board_error(name, "is " + std::to_string(st.st_size) + " bytes, not " +
+                                std::to_string(sizeof(TickBoardLayout)) + ": not a board of this build");
   }
-  void* p = mmap(nullptr, sizeof(TickBoardLayout), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-  close(fd);
-  if (p == MAP_FAILED) throw TickBoardError("lockstep board /dev/shm/" + name + ": cannot map it: " + errno_text());
-  auto* layout = static_cast<TickBoardLayout*>(p);
+  TickBoardLayout* layout = map_board(fd);
+  if (!layout) throw board_error(name, "cannot map it: " + errno_text());
   if (layout->magic.load(std::memory_order_acquire) != kMagic) {
-    munmap(p, sizeof(TickBoardLayout));
-    throw TickBoardError("lockstep board /dev/shm/" + name + ": not a board of this build (its magic differs)");
+    munmap(layout, sizeof(TickBoardLayout));
+    throw board_error(name, "not a board of this build (its magic differs)");
   }
   return std::shared_ptr<TickBoard>(new TickBoard(name, layout, false));
 }
@@ -238,8 +246,8 @@ int TickBoard::claim(const std::string& participant) {
     s.state.store(kNamed, std::memory_order_release);
     return i;
   }
-  throw TickBoardError("lockstep board /dev/shm/" + name_ + ": all " + std::to_string(kSlots) +
-                       " participant slots are taken; '" + participant + "' has none");
+  throw board_error(name_, "all " + std::to_string(kSlots) + " participant slots are taken; '" + participant +
+                               "' has none");
 }
 
 void TickBoard::post_done(int slot, const msg::StepDone& done) {

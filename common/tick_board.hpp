@@ -3,8 +3,7 @@
 // segment instead of on DDS topics, for the processes of one host (docs/architecture.md,
 // Lockstep). The protocol is the same; only the carrier differs. The master posts each Clock
 // and wakes every follower with one futex; each follower posts its StepDone in its own slot and
-// the last one a tick waits for wakes the master. The sim/clock and sim/step_done topics carried
-// a tick through about 20 DDS deliveries, each a listener-thread wake-up in another process.
+// the last one a tick waits for wakes the master (why it is cheaper: docs/architecture.md).
 //
 // Every word shared is a lock-free atomic (address-free, so valid across processes); a message
 // is copied in and out under a sequence lock, so a reader never acts on a torn copy.
